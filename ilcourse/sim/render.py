@@ -8,7 +8,9 @@
   objects; :func:`to_offline_html` turns one into self-contained ``to_jshtml`` HTML
   (wrap it in ``IPython.display.HTML`` to embed it in a page).
 
-Animations are kept light (few frames, small figures), as the book embeds them.
+Animations are kept light (few frames), as the book embeds every frame as a PNG, and are
+sized to be read in the book's column (about 780 px): at the default sizes the cart-pole is
+720 x 240 px and the five-course golf animation 744 x 544 px.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ import numpy as np
 from matplotlib import animation
 from matplotlib.patches import Circle, Polygon, Rectangle
 
+from ..mdp.validation import positive, positive_int
 from .cartpole import HALF_LENGTH, X_THRESHOLD
 from .golf import BALL_RADIUS, HOLE_RADIUS, WALL_RADIUS, course_image, get_course
 
@@ -120,9 +123,24 @@ def draw_cartpole(ax, state, *, title: str | None = None):
 
 
 def animate_cartpole(
-    states, *, every: int = 5, interval: int | None = None, dpi: int = 60, title: str = ""
+    states,
+    *,
+    every: int = 5,
+    interval: int | None = None,
+    dpi: int = 80,
+    width: float = 9.0,
+    title: str = "",
 ):
     """An animation of cart-pole states ``(T, 4)``, showing every ``every``-th one.
+
+    Args:
+        states: the visited states ``(T, 4)``, ``(x, x_dot, theta, theta_dot)``.
+        every: show one state in ``every``; a frame lasts ``every`` control steps.
+        interval: milliseconds per frame (default: real time, ``every * 20`` ms).
+        dpi: pixels per inch of the frames.
+        width: the figure's width in inches (``width * dpi`` pixels; the height follows
+            the track's proportions, a third of the width).
+        title: the figure's title.
 
     Returns:
         a matplotlib ``FuncAnimation`` (its figure is closed, so it is not also shown).
@@ -130,10 +148,14 @@ def animate_cartpole(
     states = np.asarray(states, dtype=float)
     if states.ndim != 2 or states.shape[1] != 4 or states.shape[0] == 0:
         raise ValueError(f"states must have shape (T, 4), got {states.shape}")
+    every = positive_int(every, "every")
+    width = positive(width, "width")
     frames = states[::every]
-    fig, ax = plt.subplots(figsize=(5, 1.9), dpi=dpi)
+    fig, ax = plt.subplots(figsize=(width, width / 3), dpi=dpi)
     cart, pole = draw_cartpole(ax, frames[0], title=title)
-    label = ax.text(0.01, 0.9, "", transform=ax.transAxes, fontsize=8)
+    ax.set_xlabel("cart position x (m)")
+    label = ax.text(0.01, 0.92, "", transform=ax.transAxes, fontsize=11, va="top")
+    fig.tight_layout()
 
     def update(i):
         x, _, th, _ = frames[i]
@@ -154,7 +176,8 @@ def animate_golf(
     *,
     frames_per_stroke: int = 12,
     interval: int = 80,
-    dpi: int = 60,
+    dpi: int = 80,
+    size: float = 6.0,
     title: str | None = None,
 ):
     """An animation of a hole played stroke by stroke.
@@ -163,6 +186,10 @@ def animate_golf(
         course: a :class:`Course` or its name.
         paths: the ball's path ``(T_i, 2)`` for each stroke (``play_hole``'s second output).
         frames_per_stroke: frames sampled along each stroke's path.
+        interval: milliseconds per frame.
+        dpi: pixels per inch of the frames.
+        size: the longer side of the course in inches (``size * dpi`` pixels).
+        title: the title (default: the course's name).
 
     Returns:
         a matplotlib ``FuncAnimation`` (its figure is closed).
@@ -176,13 +203,15 @@ def animate_golf(
         idx = np.unique(np.linspace(0, len(path) - 1, frames_per_stroke).round().astype(int))
         for i in idx:
             seq.append((k, int(i)))
+    size = positive(size, "size")
     W, H = course.size
-    fig, ax = plt.subplots(figsize=(3.2 * W / max(W, H) + 0.2, 3.2 * H / max(W, H) + 0.3), dpi=dpi)
+    fig, ax = plt.subplots(figsize=(size * W / max(W, H), size * H / max(W, H) + 0.4), dpi=dpi)
     draw_course(ax, course, title=title)
     (trail,) = ax.plot([], [], "-", color="white", lw=1.2, zorder=5)
     ball = Circle(paths[0][0], BALL_RADIUS * 2, color="white", ec="black", lw=0.6, zorder=6)
     ax.add_patch(ball)
-    label = ax.text(0.02, 0.95, "", transform=ax.transAxes, fontsize=8, color="white", va="top")
+    label = ax.text(0.02, 0.97, "", transform=ax.transAxes, fontsize=11, color="white", va="top")
+    fig.tight_layout()
 
     def update(j):
         k, i = seq[j]
@@ -202,8 +231,9 @@ def animate_rounds(
     *,
     frames_per_stroke: int = 8,
     interval: int = 90,
-    dpi: int = 50,
-    panel_size: float = 2.3,
+    dpi: int = 80,
+    panel_size: float = 3.1,
+    ncols: int = 3,
 ):
     """One animation of several holes played side by side, one panel per course.
 
@@ -211,6 +241,12 @@ def animate_rounds(
         rounds: a list of ``(course, paths)``, ``paths`` being each stroke's ball
             path ``(T_i, 2)`` (the second output of :func:`ilcourse.sim.play_hole`).
         frames_per_stroke: frames sampled along each stroke.
+        interval: milliseconds per frame.
+        dpi: pixels per inch of the frames.
+        panel_size: the side of one panel in inches.
+        ncols: panels per row (fewer when there are fewer rounds); the panels fill the
+            rows in order and unused ones are removed. Five rounds at the defaults make a
+            3 x 2 grid 744 px wide.
 
     Returns:
         a matplotlib ``FuncAnimation`` (its figure is closed); a panel whose
@@ -227,18 +263,29 @@ def animate_rounds(
             idx = np.unique(np.linspace(0, len(path) - 1, frames_per_stroke).round().astype(int))
             seq.extend((k, int(i)) for i in idx)
         seqs.append(seq)
+    panel_size = positive(panel_size, "panel_size")
     n = len(rounds)
+    ncols = min(positive_int(ncols, "ncols"), n)
+    nrows = -(-n // ncols)
     fig, axes = plt.subplots(
-        1, n, figsize=(panel_size * n, panel_size + 0.3), dpi=dpi, squeeze=False
+        nrows,
+        ncols,
+        figsize=(panel_size * ncols, (panel_size + 0.3) * nrows),
+        dpi=dpi,
+        squeeze=False,
     )
     artists = []
-    for ax, (course, paths) in zip(axes[0], rounds):
+    for ax, (course, paths) in zip(axes.flat, rounds):
         draw_course(ax, course, arrows=False)
-        (trail,) = ax.plot([], [], "-", color="white", lw=1.0, zorder=5)
-        ball = Circle(paths[0][0], BALL_RADIUS * 2.5, color="white", ec="black", lw=0.5, zorder=6)
+        (trail,) = ax.plot([], [], "-", color="white", lw=1.4, zorder=5)
+        ball = Circle(paths[0][0], BALL_RADIUS * 2.5, color="white", ec="black", lw=0.6, zorder=6)
         ax.add_patch(ball)
-        label = ax.text(0.03, 0.96, "", transform=ax.transAxes, fontsize=7, color="white", va="top")
+        label = ax.text(
+            0.03, 0.96, "", transform=ax.transAxes, fontsize=10, color="white", va="top"
+        )
         artists.append((trail, ball, label))
+    for ax in axes.flat[n:]:
+        ax.remove()
     fig.tight_layout()
 
     def update(j):

@@ -70,3 +70,42 @@ def test_draw_cartpole_places_the_pole():
     x, y = pole.get_data()
     assert x[0] == 1.0 and np.isclose(x[1], 1.0 + np.sin(0.3)) and np.isclose(y[1], np.cos(0.3))
     plt.close(fig)
+
+
+def _frame_size(anim):
+    """The pixel size ``(width, height)`` of an animation's frames."""
+    fig = anim._fig
+    return tuple(int(round(v)) for v in fig.get_size_inches() * fig.dpi)
+
+
+def test_animations_are_sized_for_the_column():
+    # The book's column is about 780 px: big enough to read, small enough not to be scaled.
+    states = np.zeros((10, 4))
+    width, height = _frame_size(animate_cartpole(states))
+    assert 700 <= width <= 780 and 3 * height == width
+    paths = [np.array([[1.5, 1.5], [3.0, 3.0]])]
+    rounds = [
+        (name, paths if name != "practice" else [np.array([[1.0, 2.5], [2.0, 2.5]])])
+        for name in COURSES
+    ]
+    anim = animate_rounds(rounds)
+    width, height = _frame_size(anim)
+    assert 700 <= width <= 780 and height > width / 2
+    # five rounds in rows of three: two rows, and the unused sixth panel removed
+    assert len(anim._fig.axes) == len(COURSES) == 5
+    rows = [ax.get_subplotspec().rowspan.start for ax in anim._fig.axes]
+    assert rows == [0, 0, 0, 1, 1]
+    one_row = animate_rounds(rounds[:2], ncols=3)
+    assert len(one_row._fig.axes) == 2 and _frame_size(one_row)[0] < width
+    assert _frame_size(animate_golf("course A", paths, size=5.0, dpi=100))[0] == 500
+
+
+def test_animation_sizes_are_validated():
+    with pytest.raises(ValueError, match="width"):
+        animate_cartpole(np.zeros((3, 4)), width=0)
+    with pytest.raises(ValueError, match="every"):
+        animate_cartpole(np.zeros((3, 4)), every=0)
+    with pytest.raises(ValueError, match="ncols"):
+        animate_rounds([("course A", [np.array([[1.5, 1.5], [3.0, 3.0]])])], ncols=0)
+    with pytest.raises(ValueError, match="size"):
+        animate_golf("course A", [np.array([[1.5, 1.5], [3.0, 3.0]])], size=-1.0)
