@@ -156,3 +156,54 @@ def figure(ncols: int = 1, nrows: int = 1, *, width: float = 4.0, height: float 
         nrows, ncols, figsize=(width * ncols, height * nrows), constrained_layout=True, **kwargs
     )
     return fig, axes
+
+
+def _relative_luminance(rgba) -> float:
+    """The WCAG 2 relative luminance of an sRGB colour ``(r, g, b[, a])`` in ``[0, 1]``."""
+    channels = np.asarray(rgba, dtype=float)[:3]
+    linear = np.where(channels <= 0.04045, channels / 12.92, ((channels + 0.055) / 1.055) ** 2.4)
+    return float(linear @ np.array([0.2126, 0.7152, 0.0722]))
+
+
+def cell_labels(ax, image, *, fmt: str = "{:.2f}", fontsize: float = 8):
+    """Write each cell's value on a heat map drawn by ``imshow``, legible on every colour.
+
+    The label of a cell is black or white, whichever contrasts more with the colour the
+    image paints that cell (WCAG 2 relative luminance), so it follows the colour map and
+    its norm: the pale centre of a diverging map gets black text, its dark ends white.
+    NaN or masked cells get no label.
+
+    Args:
+        ax: the ``Axes`` the image is on.
+        image: the ``AxesImage`` returned by ``ax.imshow`` (e.g. ``ax.images[0]`` after
+            :func:`grid_heatmap`), holding a 2-D array ``(rows, columns)``.
+        fmt: format string of a label.
+        fontsize: font size of the labels.
+
+    Returns:
+        The list of matplotlib ``Text`` objects, one per labelled cell, row by row.
+
+    Raises:
+        ValueError: the image does not hold a 2-D array of values.
+    """
+    values = np.ma.masked_invalid(np.ma.asarray(image.get_array(), dtype=float))
+    if values.ndim != 2:
+        raise ValueError(f"image must hold a 2-D array of values, got shape {values.shape}")
+    colours = image.cmap(image.norm(values))
+    texts = []
+    for (r, c), v in np.ndenumerate(values.filled(np.nan)):
+        if not np.isfinite(v):
+            continue
+        dark = _relative_luminance(colours[r, c]) < 0.179  # equal contrast with both
+        texts.append(
+            ax.text(
+                c,
+                r,
+                fmt.format(v),
+                ha="center",
+                va="center",
+                fontsize=fontsize,
+                color="white" if dark else "black",
+            )
+        )
+    return texts
