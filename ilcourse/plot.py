@@ -36,22 +36,15 @@ def grid_heatmap(
     fmt: str = "{:.2f}",
     **kwargs,
 ):
-    """Draw per-state values ``(S,)`` of a ``size x size`` grid as a heatmap."""
+    """Draw per-state values ``(S,)`` of a ``size x size`` grid as a heatmap.
+
+    With ``annotate``, each cell's value is written on it (formatted by ``fmt``) in black
+    or white, whichever reads better on the cell's colour (:func:`cell_labels`).
+    """
     grid = _as_grid(values, size, "values")
     im = ax.imshow(grid, cmap=cmap, origin="upper", **kwargs)
     if annotate:
-        lo, hi = np.nanmin(grid), np.nanmax(grid)
-        mid = (lo + hi) / 2
-        for (r, c), v in np.ndenumerate(grid):
-            ax.text(
-                c,
-                r,
-                fmt.format(v),
-                ha="center",
-                va="center",
-                fontsize=8,
-                color="white" if v < mid else "black",
-            )
+        cell_labels(ax, im, fmt=fmt)
     ax.set_xticks([])
     ax.set_yticks([])
     if title:
