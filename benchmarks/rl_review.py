@@ -83,10 +83,10 @@ def main():
     res = policy_gradient(
         CARTPOLE,
         LinearSoftmax(CARTPOLE_FEATURES, 2),
-        n_iterations=20,
+        n_iter=20,
         batch_size=10,
         max_steps=500,
-        lr=0.01,
+        learning_rate=0.01,
         baseline="mean",
         rng=np.random.default_rng(0),
     )
@@ -100,11 +100,11 @@ def main():
     )
 
     common = dict(
-        n_iterations=20,
+        n_iter=20,
         batch_size=10,
         max_steps=500,
         discount=0.99,
-        lr=0.1,
+        learning_rate=0.1,
         value_features=CARTPOLE_CRITIC_FEATURES,
     )
     for name, run in [
@@ -123,7 +123,7 @@ def main():
             lambda: actor_critic_mc(
                 CARTPOLE,
                 LinearSoftmax(CARTPOLE_FEATURES, 2),
-                critic_lr=1.0,
+                critic_learning_rate=1.0,
                 rng=np.random.default_rng(0),
                 **common,
             ),
@@ -133,7 +133,7 @@ def main():
             lambda: actor_critic_td(
                 CARTPOLE,
                 LinearSoftmax(CARTPOLE_FEATURES, 2),
-                critic_lr=1.0,
+                critic_learning_rate=1.0,
                 rng=np.random.default_rng(0),
                 **common,
             ),

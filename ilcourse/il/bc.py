@@ -138,7 +138,7 @@ def fit_policy(
     n_states: int | None = None,
     regularisation: float = 1e-3,
     standardise: bool = True,
-    max_iter: int = 1000,
+    n_iter: int = 1000,
 ) -> BCResult:
     """Fit a :class:`LinearPolicy` to state-action pairs (the work of :func:`behaviour_cloning`).
 
@@ -155,10 +155,10 @@ def fit_policy(
             maximiser otherwise).
         standardise: subtract the features' mean and divide by their standard
             deviation before the linear map.
-        max_iter: L-BFGS iterations (discrete actions).
+        n_iter: L-BFGS iterations (discrete actions).
     """
     lam = check.nonnegative(regularisation, "regularisation")
-    max_iter = check.positive_int(max_iter, "max_iter")
+    n_iter = check.positive_int(n_iter, "n_iter")
     X = np.asarray(X)
     Y = np.asarray(Y)
     if X.shape[0] != Y.shape[0] or X.shape[0] == 0:
@@ -229,7 +229,7 @@ def fit_policy(
             jac=True,
             method="L-BFGS-B",
             callback=lambda intermediate_result: losses.append(intermediate_result.fun),
-            options={"maxiter": max_iter, "gtol": 1e-7, "ftol": 1e-12},
+            options={"maxiter": n_iter, "gtol": 1e-7, "ftol": 1e-12},
         )
         W = np.zeros((K, A))
         W[active] = res.x[: Ka * A].reshape(Ka, A)
@@ -256,7 +256,7 @@ def behaviour_cloning(
     n_states: int | None = None,
     regularisation: float = 1e-3,
     standardise: bool = True,
-    max_iter: int = 1000,
+    n_iter: int = 1000,
 ) -> BCResult:
     """Clone the expert from its demonstrations alone (passive IL, Table 1 of the lecture).
 
@@ -276,7 +276,7 @@ def behaviour_cloning(
         n_states: ``S`` for one-hot tabular features (default: the largest seen + 1).
         regularisation: ridge weight ``lam >= 0`` on the standardised features.
         standardise: standardise features with the demonstrations' mean and spread.
-        max_iter: optimiser iterations (discrete actions).
+        n_iter: optimiser iterations (discrete actions).
 
     Returns:
         A :class:`BCResult`; ``result.policy(obs)`` acts.
@@ -294,7 +294,7 @@ def behaviour_cloning(
         n_states=n_states,
         regularisation=regularisation,
         standardise=standardise,
-        max_iter=max_iter,
+        n_iter=n_iter,
     )
 
 

@@ -63,14 +63,14 @@ def expert_demonstrations(
     return [rollout(env, oracle, seed=seed + k, horizon=horizon) for k in range(n)]
 
 
-def beta_schedule(beta, n_iterations: int) -> np.ndarray:
-    """The mixing weights ``beta_0 .. beta_{n-1}`` as an array ``(n_iterations,)``.
+def beta_schedule(beta, n_iter: int) -> np.ndarray:
+    """The mixing weights ``beta_0 .. beta_{n-1}`` as an array ``(n_iter,)``.
 
     ``beta`` is a number ``p`` in ``[0, 1]`` (the decay ``beta_i = p^i`` of Ross et
     al. 2011, so ``beta_0 = 1``), a callable ``i -> beta_i``, or a sequence of
-    ``n_iterations`` numbers.
+    ``n_iter`` numbers.
     """
-    n = check.positive_int(n_iterations, "n_iterations")
+    n = check.positive_int(n_iter, "n_iter")
     if callable(beta):
         values = np.array([float(beta(i)) for i in range(n)])
     elif np.ndim(beta) == 0:
@@ -79,7 +79,7 @@ def beta_schedule(beta, n_iterations: int) -> np.ndarray:
         values = np.asarray(beta, dtype=float)
         if values.shape != (n,):
             raise ValueError(
-                f"a beta sequence must have n_iterations={n} entries, got shape {values.shape}"
+                f"a beta sequence must have n_iter={n} entries, got shape {values.shape}"
             )
     if not np.all(np.isfinite(values)) or values.min() < 0 or values.max() > 1:
         raise ValueError(f"every beta_i must be in [0, 1], got {values}")
@@ -99,7 +99,7 @@ class DAggerResult:
     labels: np.ndarray
     """``(N_labels,)`` or ``(N_labels, m)``: the oracle's action in each of them."""
     history: dict[str, np.ndarray] = field(default_factory=dict)
-    """Per iteration ``(n_iterations,)``: ``"beta"``; ``"n_labels"`` (size of the aggregate
+    """Per iteration ``(n_iter,)``: ``"beta"``; ``"n_labels"`` (size of the aggregate
     after the iteration, demonstrations included); ``"n_queries"`` (oracle labels asked so
     far, demonstrations excluded); ``"rollout_return"`` (mean return of the mixture's
     episodes); ``"disagreement"`` (on the new states: fraction where the learner's greedy
@@ -113,7 +113,7 @@ def dagger(
     oracle: Callable,
     *,
     demonstrations: Sequence[Trajectory] | None = None,
-    n_iterations: int = 10,
+    n_iter: int = 10,
     episodes_per_iteration: int = 1,
     beta=0.5,
     labels_per_iteration: int | None = None,
@@ -133,7 +133,7 @@ def dagger(
         oracle: ``obs -> action``, the expert ``pi*`` that can be asked in any state.
         demonstrations: optional expert trajectories that seed the data set ``D``
             (and the first learner); without them ``beta_0`` must be 1.
-        n_iterations: ``N``, the number of aggregate-and-retrain rounds.
+        n_iter: ``N``, the number of aggregate-and-retrain rounds.
         episodes_per_iteration: episodes of the mixture policy per round.
         beta: the mixing schedule (see :func:`beta_schedule`).
         labels_per_iteration: if given, the oracle labels only this many of the
@@ -151,7 +151,7 @@ def dagger(
     Returns:
         A :class:`DAggerResult`.
     """
-    betas = beta_schedule(beta, n_iterations)
+    betas = beta_schedule(beta, n_iter)
     n_ep = check.positive_int(episodes_per_iteration, "episodes_per_iteration")
     if labels_per_iteration is not None:
         labels_per_iteration = check.positive_int(labels_per_iteration, "labels_per_iteration")

@@ -65,7 +65,7 @@ def q_from_v(mdp: TabularMDP, V: np.ndarray, reward=None) -> np.ndarray:
 
 
 def value_iteration(
-    mdp: TabularMDP, reward=None, *, tol: float = 1e-10, max_iter: int = 100_000
+    mdp: TabularMDP, reward=None, *, tol: float = 1e-10, n_iter: int = 100_000
 ) -> Solution:
     """Optimal values by value iteration, with a greedy deterministic policy.
 
@@ -80,11 +80,11 @@ def value_iteration(
     _check_discounted(mdp)
     R = mdp.resolve_reward(reward)
     tol = validation.nonnegative(tol, "tol")
-    max_iter = validation.positive_int(max_iter, "max_iter")
+    n_iter = validation.positive_int(n_iter, "n_iter")
     gamma = mdp.discount
     threshold = tol * (1 - gamma) / gamma if 0 < gamma < 1 else tol
     V = np.zeros(mdp.n_states)
-    for _ in range(max_iter):
+    for _ in range(n_iter):
         Q = R[:, None] + gamma * mdp.expected_next(V)
         V_new = Q.max(axis=1)
         if np.max(np.abs(V_new - V)) <= threshold:
@@ -92,7 +92,7 @@ def value_iteration(
             break
         V = V_new
     else:
-        raise RuntimeError(f"value iteration did not converge in {max_iter} iterations")
+        raise RuntimeError(f"value iteration did not converge in {n_iter} iterations")
     Q = R[:, None] + gamma * mdp.expected_next(V)
     policy = np.eye(mdp.n_actions)[Q.argmax(axis=1)]
     return Solution(V, Q, policy)
@@ -143,7 +143,7 @@ def soft_value_iteration(
     horizon: int | None = None,
     *,
     tol: float = 1e-10,
-    max_iter: int = 100_000,
+    n_iter: int = 100_000,
     init: np.ndarray | None = None,
 ) -> Solution:
     """Soft (maximum-causal-entropy) value iteration, in log space.
@@ -170,7 +170,7 @@ def soft_value_iteration(
         mdp: the MDP; its reward is used unless ``reward`` is given.
         reward: optional ``(S,)`` reward.
         horizon: ``H`` visited states, or ``None`` for the discounted fixed point.
-        tol, max_iter: stopping rule of the discounted iteration (sup-norm change).
+        tol, n_iter: stopping rule of the discounted iteration (sup-norm change).
         init: ``(S,)`` starting values of the discounted iteration (zeros when
             ``None``), e.g. the fixed point of a nearby reward.
 
@@ -183,12 +183,12 @@ def soft_value_iteration(
     if horizon is None:
         _check_discounted(mdp)
         tol = validation.nonnegative(tol, "tol")
-        max_iter = validation.positive_int(max_iter, "max_iter")
+        n_iter = validation.positive_int(n_iter, "n_iter")
         if init is not None:
             init = validation.float_array(init, "init", shape=(mdp.n_states,))
     else:
         horizon = validation.positive_int(horizon, "horizon")
-    return Solution(*_soft_iteration(mdp, R, horizon, tol, max_iter, init, with_q=True))
+    return Solution(*_soft_iteration(mdp, R, horizon, tol, n_iter, init, with_q=True))
 
 
 def _soft_iteration(
@@ -196,7 +196,7 @@ def _soft_iteration(
     R: np.ndarray,
     H: int | None,
     tol: float = 1e-10,
-    max_iter: int = 100_000,
+    n_iter: int = 100_000,
     init: np.ndarray | None = None,
     with_q: bool = True,
 ):
@@ -207,14 +207,14 @@ def _soft_iteration(
         V = np.zeros(S) if init is None else init
         Q = np.empty((A, S)).T if with_q else None
         policy = np.empty((A, S)).T
-        for _ in range(max_iter):
+        for _ in range(n_iter):
             V_new = _soft_backup(mdp, R, V, policy, Q)
             if np.max(np.abs(V_new - V)) <= tol:
                 V = V_new
                 break
             V = V_new
         else:
-            raise RuntimeError(f"soft value iteration did not converge in {max_iter} iterations")
+            raise RuntimeError(f"soft value iteration did not converge in {n_iter} iterations")
         V = _soft_backup(mdp, R, V, policy, Q)
         return V, Q, policy
 

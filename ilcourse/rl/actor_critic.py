@@ -50,22 +50,22 @@ def _run(
     policy,
     td: bool,
     *,
-    n_iterations,
+    n_iter,
     batch_size,
     max_steps,
-    lr,
-    critic_lr,
-    q_lr,
+    learning_rate,
+    critic_learning_rate,
+    q_learning_rate,
     rng,
     discount,
     value_features,
     callback,
 ) -> RLResult:
     sampler, pi, alpha, gamma = _setup(
-        env, policy, n_iterations, batch_size, max_steps, lr, rng, discount
+        env, policy, n_iter, batch_size, max_steps, learning_rate, rng, discount
     )
-    kappa = check.positive(critic_lr, "critic_lr")
-    beta = kappa if q_lr is None else check.positive(q_lr, "q_lr")
+    kappa = check.positive(critic_learning_rate, "critic_learning_rate")
+    beta = kappa if q_learning_rate is None else check.positive(q_learning_rate, "q_learning_rate")
     if callback is not None and not callable(callback):
         raise TypeError(
             f"callback must be callable (iteration, policy, critics) or None, got "
@@ -77,7 +77,7 @@ def _run(
         for k in ("return", "discounted_return", "surrogate", "grad_norm", "value_loss", "q_loss")
     }
     all_returns = []
-    for _ in range(n_iterations):
+    for _ in range(n_iter):
         batch: EpisodeBatch = sampler.sample(pi, rng)  # line 2
         N, T = batch.mask.shape
         G = batch.reward_to_go(gamma)
@@ -130,13 +130,13 @@ def actor_critic_mc(
     env,
     policy: Policy,
     *,
-    n_iterations: int,
+    n_iter: int,
     batch_size: int,
     max_steps: int,
-    lr: float,
-    critic_lr: float,
+    learning_rate: float,
+    critic_learning_rate: float,
     rng: np.random.Generator,
-    q_lr: float | None = None,
+    q_learning_rate: float | None = None,
     discount: float | None = None,
     value_features=None,
     callback=None,
@@ -151,11 +151,12 @@ def actor_critic_mc(
         theta <- theta + alpha gamma^t [Q(s_t,a_t) - V(s_t)] grad log pi(a_t|s_t)
 
     Args:
-        env, policy, n_iterations, batch_size, max_steps, rng, discount: as in
+        env, policy, n_iter, batch_size, max_steps, rng, discount: as in
             :func:`~ilcourse.rl.policy_gradient`.
-        lr: the actor's step ``alpha``.
-        critic_lr: the value critic's step ``kappa`` (and ``beta`` unless ``q_lr``).
-        q_lr: the Q critic's step ``beta``.
+        learning_rate: the actor's step ``alpha``.
+        critic_learning_rate: the value critic's step ``kappa`` (and ``beta`` unless
+            ``q_learning_rate`` is given).
+        q_learning_rate: the Q critic's step ``beta``.
         value_features: features of both critics; the policy's when ``None``.
         callback: optional ``callback(iteration, policy, critics)``, called after
             every iteration (``iteration`` counts from 1; the objects are live, copy
@@ -168,12 +169,12 @@ def actor_critic_mc(
         env,
         policy,
         False,
-        n_iterations=n_iterations,
+        n_iter=n_iter,
         batch_size=batch_size,
         max_steps=max_steps,
-        lr=lr,
-        critic_lr=critic_lr,
-        q_lr=q_lr,
+        learning_rate=learning_rate,
+        critic_learning_rate=critic_learning_rate,
+        q_learning_rate=q_learning_rate,
         rng=rng,
         discount=discount,
         value_features=value_features,
@@ -185,13 +186,13 @@ def actor_critic_td(
     env,
     policy: Policy,
     *,
-    n_iterations: int,
+    n_iter: int,
     batch_size: int,
     max_steps: int,
-    lr: float,
-    critic_lr: float,
+    learning_rate: float,
+    critic_learning_rate: float,
     rng: np.random.Generator,
-    q_lr: float | None = None,
+    q_learning_rate: float | None = None,
     discount: float | None = None,
     value_features=None,
     callback=None,
@@ -213,12 +214,12 @@ def actor_critic_td(
         env,
         policy,
         True,
-        n_iterations=n_iterations,
+        n_iter=n_iter,
         batch_size=batch_size,
         max_steps=max_steps,
-        lr=lr,
-        critic_lr=critic_lr,
-        q_lr=q_lr,
+        learning_rate=learning_rate,
+        critic_learning_rate=critic_learning_rate,
+        q_learning_rate=q_learning_rate,
         rng=rng,
         discount=discount,
         value_features=value_features,

@@ -139,23 +139,28 @@ def _record(history, batch: EpisodeBatch, gamma: float, surrogate: float, grad) 
     history["grad_norm"].append(float(np.linalg.norm(grad)))
 
 
-def _setup(env, policy, n_iterations, batch_size, max_steps, lr, rng, discount):
+def _setup(env, policy, n_iter, batch_size, max_steps, learning_rate, rng, discount):
     if not isinstance(policy, Policy):
         raise TypeError(f"policy must be an ilcourse.rl Policy, got {type(policy).__name__}")
-    check.positive_int(n_iterations, "n_iterations")
+    check.positive_int(n_iter, "n_iter")
     check.generator(rng)
     sampler = Sampler(env, batch_size, max_steps)
-    return sampler, policy.copy(), check.positive(lr, "lr"), _discount(discount, sampler)
+    return (
+        sampler,
+        policy.copy(),
+        check.positive(learning_rate, "learning_rate"),
+        _discount(discount, sampler),
+    )
 
 
 def mc_policy_gradient(
     env,
     policy: Policy,
     *,
-    n_iterations: int,
+    n_iter: int,
     batch_size: int,
     max_steps: int,
-    lr: float,
+    learning_rate: float,
     rng: np.random.Generator,
     discount: float | None = None,
 ) -> RLResult:
@@ -169,10 +174,10 @@ def mc_policy_gradient(
         env: a :class:`~ilcourse.mdp.TabularMDP` or a Gymnasium environment
             (copied, see :class:`~ilcourse.rl.Sampler`).
         policy: the initial policy (copied).
-        n_iterations: ``E``.
+        n_iter: ``E``.
         batch_size: ``N`` episodes per iteration.
         max_steps: ``T``, the most steps per episode.
-        lr: the step size ``alpha``.
+        learning_rate: the step size ``alpha``.
         rng: the only randomness.
         discount: ``gamma``; the MDP's discount, or 1 for a simulator, when ``None``.
 
@@ -180,11 +185,11 @@ def mc_policy_gradient(
         :class:`RLResult`.
     """
     sampler, pi, alpha, gamma = _setup(
-        env, policy, n_iterations, batch_size, max_steps, lr, rng, discount
+        env, policy, n_iter, batch_size, max_steps, learning_rate, rng, discount
     )
     history = {k: [] for k in ("return", "discounted_return", "surrogate", "grad_norm")}
     all_returns = []
-    for _ in range(n_iterations):
+    for _ in range(n_iter):
         batch = sampler.sample(pi, rng)  # line 2
         w = step_weights(batch, gamma, estimator="whole")  # line 3: G^(0)
         g = episode_gradients(pi, batch, w).mean(axis=0)  # lines 4-5, summed
@@ -198,10 +203,10 @@ def policy_gradient(
     env,
     policy: Policy,
     *,
-    n_iterations: int,
+    n_iter: int,
     batch_size: int,
     max_steps: int,
-    lr: float,
+    learning_rate: float,
     rng: np.random.Generator,
     discount: float | None = None,
     baseline: str = "value",
@@ -237,7 +242,7 @@ def policy_gradient(
     if baseline not in BASELINES:
         raise ValueError(f"baseline must be one of {BASELINES}, got {baseline!r}")
     sampler, pi, alpha, gamma = _setup(
-        env, policy, n_iterations, batch_size, max_steps, lr, rng, discount
+        env, policy, n_iter, batch_size, max_steps, learning_rate, rng, discount
     )
     V = LinearValue(pi.features if value_features is None else value_features)
     b_const = 0.0
@@ -245,7 +250,7 @@ def policy_gradient(
         k: [] for k in ("return", "discounted_return", "surrogate", "grad_norm", "value_loss")
     }
     all_returns = []
-    for _ in range(n_iterations):
+    for _ in range(n_iter):
         batch = sampler.sample(pi, rng)  # line 2
         G = batch.reward_to_go(gamma)  # line 4: causality
         obs = batch.obs[:, :-1]

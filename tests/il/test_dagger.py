@@ -36,7 +36,7 @@ def test_beta_schedule_forms():
     np.testing.assert_allclose(beta_schedule([1, 0.3], 2), [1, 0.3])
     with pytest.raises(ValueError, match="beta must be <= 1"):
         beta_schedule(1.5, 3)
-    with pytest.raises(ValueError, match="n_iterations=3"):
+    with pytest.raises(ValueError, match="n_iter=3"):
         beta_schedule([1, 0], 3)
     with pytest.raises(ValueError, match="every beta_i"):
         beta_schedule(lambda i: -1.0, 2)
@@ -47,7 +47,7 @@ def test_labels_are_the_oracles_actions_and_counts_add_up():
     res = dagger(
         env,
         line_expert,
-        n_iterations=4,
+        n_iter=4,
         episodes_per_iteration=2,
         beta=0.5,
         horizon=51,
@@ -66,7 +66,7 @@ def test_labels_are_the_oracles_actions_and_counts_add_up():
 
 def test_beta_one_collects_exactly_the_experts_episodes():
     env = LineWorld()
-    res = dagger(env, line_expert, n_iterations=3, beta=1.0, horizon=51, seed=4)
+    res = dagger(env, line_expert, n_iter=3, beta=1.0, horizon=51, seed=4)
     # every round is the expert acting alone: 50 steps per episode, all labelled
     assert res.history["n_labels"].tolist() == [50, 100, 150]
     assert np.all(res.history["rollout_return"] == 50)
@@ -78,7 +78,7 @@ def test_beta_one_collects_exactly_the_experts_episodes():
 
 def test_seeded_and_label_budget():
     env = LineWorld()
-    kw = dict(n_iterations=3, beta=0.5, horizon=51, features=bin_features, labels_per_iteration=7)
+    kw = dict(n_iter=3, beta=0.5, horizon=51, features=bin_features, labels_per_iteration=7)
     a, b = dagger(env, line_expert, seed=1, **kw), dagger(env, line_expert, seed=1, **kw)
     c = dagger(env, line_expert, seed=2, **kw)
     np.testing.assert_array_equal(a.observations, b.observations)
@@ -94,7 +94,7 @@ def test_demonstrations_seed_the_data_set_and_allow_beta_zero():
         line_expert,
         demonstrations=demos,
         beta=[0.0, 0.0],
-        n_iterations=2,
+        n_iter=2,
         horizon=51,
         features=bin_features,
         seed=0,
@@ -102,7 +102,7 @@ def test_demonstrations_seed_the_data_set_and_allow_beta_zero():
     assert res.history["n_labels"][0] == 100 + res.history["n_queries"][0]
     assert not np.isnan(res.history["disagreement"][0])
     with pytest.raises(ValueError, match="beta_0 must be 1"):
-        dagger(env, line_expert, beta=[0.0, 0.0], n_iterations=2, horizon=51)
+        dagger(env, line_expert, beta=[0.0, 0.0], n_iter=2, horizon=51)
 
 
 def test_dagger_fixes_what_behaviour_cloning_never_saw():
@@ -118,7 +118,7 @@ def test_dagger_fixes_what_behaviour_cloning_never_saw():
         env,
         line_expert,
         demonstrations=demo,
-        n_iterations=6,
+        n_iter=6,
         episodes_per_iteration=2,
         beta=[0.0] * 6,
         horizon=51,
@@ -140,7 +140,7 @@ def test_continuous_dagger_recovers_a_linear_expert():
     res = dagger(
         env,
         line_expert_continuous,
-        n_iterations=3,
+        n_iter=3,
         beta=0.5,
         horizon=21,
         regularisation=0.0,
@@ -157,8 +157,8 @@ def test_bad_arguments():
     env = LineWorld()
     with pytest.raises(TypeError, match="oracle"):
         dagger(env, "expert", horizon=10)
-    with pytest.raises(ValueError, match="n_iterations"):
-        dagger(env, line_expert, n_iterations=0, horizon=10)
+    with pytest.raises(ValueError, match="n_iter"):
+        dagger(env, line_expert, n_iter=0, horizon=10)
     with pytest.raises(ValueError, match="labels_per_iteration"):
         dagger(env, line_expert, horizon=10, labels_per_iteration=0)
     with pytest.raises(TypeError, match="seed"):
@@ -177,5 +177,5 @@ def test_horizon_counts_visited_states():
     full = rollout(env, line_expert, seed=0)
     assert len(full) == 51 and full.rewards.sum() == 50
     np.testing.assert_array_equal(full.rewards, [0.0] + [1.0] * 50)
-    res = dagger(env, line_expert, n_iterations=1, beta=1.0, seed=0)
+    res = dagger(env, line_expert, n_iter=1, beta=1.0, seed=0)
     assert res.history["n_labels"].tolist() == [50]

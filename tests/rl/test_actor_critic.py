@@ -15,11 +15,11 @@ def test_critics_converge_to_the_exact_values_of_a_fixed_policy(algorithm, make_
     res = algorithm(
         mdp,
         pi,
-        n_iterations=100,
+        n_iter=100,
         batch_size=200,
         max_steps=30,
-        lr=1e-12,
-        critic_lr=0.2,
+        learning_rate=1e-12,
+        critic_learning_rate=0.2,
         rng=np.random.default_rng(0),
     )
     V, Q = tabular_values(mdp, pi.table())
@@ -34,7 +34,7 @@ def test_td_critic_bootstraps_through_truncation(make_tiny_mdp):
     infinite-horizon return (an MC target from a short cut-off episode could not)."""
     mdp = make_tiny_mdp(terminal=False).replace(discount=0.9)
     pi = TabularSoftmax(3, 2)
-    kw = dict(n_iterations=200, batch_size=50, max_steps=5, lr=1e-12, critic_lr=0.5)
+    kw = dict(n_iter=200, batch_size=50, max_steps=5, learning_rate=1e-12, critic_learning_rate=0.5)
     res = actor_critic_td(mdp, pi, rng=np.random.default_rng(1), **kw)
     V, _ = tabular_values(mdp, pi.table())
     assert V.min() > 5.0  # the infinite-horizon values are large ...
@@ -48,11 +48,11 @@ def test_actor_critic_learns_the_bandit(algorithm, bandit_mdp):
     res = algorithm(
         bandit_mdp,
         TabularSoftmax(4, 3),
-        n_iterations=150,
+        n_iter=150,
         batch_size=20,
         max_steps=1,
-        lr=1.0,
-        critic_lr=0.2,
+        learning_rate=1.0,
+        critic_learning_rate=0.2,
         rng=np.random.default_rng(0),
     )
     assert res.policy.table()[0, 1] > 0.9
@@ -64,11 +64,11 @@ def test_actor_critic_on_a_gridworld(algorithm):
     res = algorithm(
         mdp,
         TabularSoftmax(16, 4),
-        n_iterations=100,
+        n_iter=100,
         batch_size=20,
         max_steps=40,
-        lr=1.0,
-        critic_lr=0.5,
+        learning_rate=1.0,
+        critic_learning_rate=0.5,
         rng=np.random.default_rng(0),
     )
     optimal = policy_value(mdp, value_iteration(mdp).policy)
@@ -77,17 +77,28 @@ def test_actor_critic_on_a_gridworld(algorithm):
 
 
 def test_actor_critic_rejects_bad_input(make_tiny_mdp):
-    kw = dict(n_iterations=1, batch_size=2, max_steps=2, lr=0.1, rng=np.random.default_rng(0))
-    with pytest.raises(ValueError, match="critic_lr"):
-        actor_critic_mc(make_tiny_mdp(), TabularSoftmax(3, 2), critic_lr=0.0, **kw)
-    with pytest.raises(ValueError, match="q_lr"):
-        actor_critic_td(make_tiny_mdp(), TabularSoftmax(3, 2), critic_lr=0.1, q_lr=-1.0, **kw)
-    with pytest.raises(ValueError, match="lr must be a number, got nan"):
+    kw = dict(n_iter=1, batch_size=2, max_steps=2, learning_rate=0.1, rng=np.random.default_rng(0))
+    with pytest.raises(ValueError, match="critic_learning_rate"):
+        actor_critic_mc(make_tiny_mdp(), TabularSoftmax(3, 2), critic_learning_rate=0.0, **kw)
+    with pytest.raises(ValueError, match="q_learning_rate"):
         actor_critic_td(
-            make_tiny_mdp(), TabularSoftmax(3, 2), critic_lr=0.1, **{**kw, "lr": float("nan")}
+            make_tiny_mdp(),
+            TabularSoftmax(3, 2),
+            critic_learning_rate=0.1,
+            q_learning_rate=-1.0,
+            **kw,
         )
-    with pytest.raises(ValueError, match="critic_lr must be finite"):
-        actor_critic_mc(make_tiny_mdp(), TabularSoftmax(3, 2), critic_lr=float("inf"), **kw)
+    with pytest.raises(ValueError, match="learning_rate must be a number, got nan"):
+        actor_critic_td(
+            make_tiny_mdp(),
+            TabularSoftmax(3, 2),
+            critic_learning_rate=0.1,
+            **{**kw, "learning_rate": float("nan")},
+        )
+    with pytest.raises(ValueError, match="critic_learning_rate must be finite"):
+        actor_critic_mc(
+            make_tiny_mdp(), TabularSoftmax(3, 2), critic_learning_rate=float("inf"), **kw
+        )
 
 
 def test_callback_sees_every_iteration(make_tiny_mdp):
@@ -95,11 +106,11 @@ def test_callback_sees_every_iteration(make_tiny_mdp):
     res = actor_critic_td(
         make_tiny_mdp(),
         TabularSoftmax(3, 2),
-        n_iterations=4,
+        n_iter=4,
         batch_size=3,
         max_steps=5,
-        lr=0.1,
-        critic_lr=0.1,
+        learning_rate=0.1,
+        critic_learning_rate=0.1,
         rng=np.random.default_rng(0),
         callback=lambda i, pi, critics: seen.append((i, critics["V"].params.copy())),
     )

@@ -38,8 +38,8 @@ UNIFORM = np.full((S, A), 1.0 / A)
 PI = TabularSoftmax(S, A)
 RNG = np.random.default_rng(0)
 BATCH = Sampler(MDP, 3, 4).sample(PI, np.random.default_rng(1))
-KW = dict(n_iterations=2, batch_size=2, max_steps=3, lr=0.1, rng=RNG)
-AC = dict(KW, critic_lr=0.1)
+KW = dict(n_iter=2, batch_size=2, max_steps=3, learning_rate=0.1, rng=RNG)
+AC = dict(KW, critic_learning_rate=0.1)
 GAUSS = LinearGaussian(np.eye(S), 1)
 OBS4 = np.zeros((2, 4))
 
@@ -192,11 +192,19 @@ ROWS = [
     _row(lambda: gradient_estimate(PI, BATCH, 0.9, estimator=3), "estimator", "ge-estimator-int"),
     _row(lambda: scores(PI, "batch"), "batch", "scores-batch-str"),
     # algorithms
-    _row(lambda: mc_policy_gradient(MDP, PI, **_with(KW, lr=NAN)), "lr", "mcpg-lr-nan"),
-    _row(lambda: mc_policy_gradient(MDP, PI, **_with(KW, lr=0.0)), "lr", "mcpg-lr-zero"),
     _row(
-        lambda: mc_policy_gradient(MDP, PI, **_with(KW, n_iterations=True)),
-        "n_iterations",
+        lambda: mc_policy_gradient(MDP, PI, **_with(KW, learning_rate=NAN)),
+        "learning_rate",
+        "mcpg-lr-nan",
+    ),
+    _row(
+        lambda: mc_policy_gradient(MDP, PI, **_with(KW, learning_rate=0.0)),
+        "learning_rate",
+        "mcpg-lr-zero",
+    ),
+    _row(
+        lambda: mc_policy_gradient(MDP, PI, **_with(KW, n_iter=True)),
+        "n_iter",
         "mcpg-n-bool",
     ),
     _row(
@@ -217,29 +225,43 @@ ROWS = [
     ),
     _row(lambda: mc_policy_gradient(WORLD, PI, **KW), "env", "mcpg-world"),
     _row(lambda: mc_policy_gradient(MDP, "policy", **KW), "policy", "mcpg-policy-str"),
-    _row(lambda: policy_gradient(MDP, PI, **_with(KW, lr=INF)), "lr", "pg-lr-inf"),
+    _row(
+        lambda: policy_gradient(MDP, PI, **_with(KW, learning_rate=INF)),
+        "learning_rate",
+        "pg-lr-inf",
+    ),
     _row(
         lambda: policy_gradient(MDP, PI, baseline="bogus", **KW), "baseline", "pg-baseline-unknown"
     ),
     _row(
         lambda: policy_gradient(MDP, PI, **_with(KW, discount=2.0)), "discount", "pg-discount-big"
     ),
-    _row(lambda: actor_critic_mc(MDP, PI, **_with(AC, lr=NAN)), "lr", "acmc-lr-nan"),
     _row(
-        lambda: actor_critic_mc(MDP, PI, **_with(AC, critic_lr=NAN)),
-        "critic_lr",
+        lambda: actor_critic_mc(MDP, PI, **_with(AC, learning_rate=NAN)),
+        "learning_rate",
+        "acmc-lr-nan",
+    ),
+    _row(
+        lambda: actor_critic_mc(MDP, PI, **_with(AC, critic_learning_rate=NAN)),
+        "critic_learning_rate",
         "acmc-critic-lr-nan",
     ),
     _row(
-        lambda: actor_critic_mc(MDP, PI, **_with(AC, critic_lr=-1.0)),
-        "critic_lr",
+        lambda: actor_critic_mc(MDP, PI, **_with(AC, critic_learning_rate=-1.0)),
+        "critic_learning_rate",
         "acmc-critic-lr-neg",
     ),
-    _row(lambda: actor_critic_td(MDP, PI, **_with(AC, lr=-0.1)), "lr", "actd-lr-neg"),
-    _row(lambda: actor_critic_td(MDP, PI, **_with(AC, q_lr=NAN)), "q_lr", "actd-q-lr-nan"),
     _row(
-        lambda: actor_critic_td(MDP, PI, **_with(AC, n_iterations=0)), "n_iterations", "actd-n-zero"
+        lambda: actor_critic_td(MDP, PI, **_with(AC, learning_rate=-0.1)),
+        "learning_rate",
+        "actd-lr-neg",
     ),
+    _row(
+        lambda: actor_critic_td(MDP, PI, **_with(AC, q_learning_rate=NAN)),
+        "q_learning_rate",
+        "actd-q-lr-nan",
+    ),
+    _row(lambda: actor_critic_td(MDP, PI, **_with(AC, n_iter=0)), "n_iter", "actd-n-zero"),
     _row(
         lambda: actor_critic_td(MDP, PI, **_with(AC, callback=3)), "callback", "actd-callback-int"
     ),

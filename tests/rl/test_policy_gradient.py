@@ -123,10 +123,10 @@ def test_bandit_learns_the_best_arm(algorithm, kwargs, bandit_mdp):
     res = algorithm(
         bandit_mdp,
         TabularSoftmax(4, 3),
-        n_iterations=150,
+        n_iter=150,
         batch_size=20,
         max_steps=1,
-        lr=0.5,
+        learning_rate=0.5,
         rng=np.random.default_rng(0),
         **kwargs,
     )
@@ -141,10 +141,10 @@ def test_gridworld_policy_gradient_approaches_optimal_value():
     res = policy_gradient(
         mdp,
         TabularSoftmax(16, 4),
-        n_iterations=200,
+        n_iter=200,
         batch_size=20,
         max_steps=40,
-        lr=1.0,
+        learning_rate=1.0,
         rng=np.random.default_rng(0),
     )
     optimal = policy_value(mdp, value_iteration(mdp).policy)
@@ -157,7 +157,7 @@ def test_gridworld_policy_gradient_approaches_optimal_value():
 def test_training_is_seeded_and_leaves_the_input_policy_alone():
     mdp = GridWorld(size=3).mdp
     pi = LinearSoftmax(np.eye(9), 4)
-    kw = dict(n_iterations=5, batch_size=4, max_steps=10, lr=0.3)
+    kw = dict(n_iter=5, batch_size=4, max_steps=10, learning_rate=0.3)
     a = policy_gradient(mdp, pi, rng=np.random.default_rng(5), **kw)
     b = policy_gradient(mdp, pi, rng=np.random.default_rng(5), **kw)
     np.testing.assert_array_equal(a.policy.params, b.policy.params)
@@ -178,24 +178,24 @@ def test_gradient_estimate_is_the_mean_of_episode_terms(make_tiny_mdp):
 def test_bad_arguments_are_rejected(make_tiny_mdp):
     mdp = make_tiny_mdp()
     pi = TabularSoftmax(3, 2)
-    kw = dict(n_iterations=2, batch_size=2, max_steps=3, rng=np.random.default_rng(0))
+    kw = dict(n_iter=2, batch_size=2, max_steps=3, rng=np.random.default_rng(0))
     with pytest.raises(ValueError, match="baseline must be one of"):
-        policy_gradient(mdp, pi, lr=0.1, baseline="median", **kw)
-    with pytest.raises(ValueError, match="lr must be > 0"):
-        policy_gradient(mdp, pi, lr=-1.0, **kw)
+        policy_gradient(mdp, pi, learning_rate=0.1, baseline="median", **kw)
+    with pytest.raises(ValueError, match="learning_rate must be > 0"):
+        policy_gradient(mdp, pi, learning_rate=-1.0, **kw)
     for bad in (np.nan, np.inf):
-        with pytest.raises(ValueError, match="lr must be"):
-            mc_policy_gradient(mdp, pi, lr=bad, **kw)
-    with pytest.raises(TypeError, match="n_iterations"):
-        policy_gradient(mdp, pi, lr=0.1, **{**kw, "n_iterations": 2.0})
+        with pytest.raises(ValueError, match="learning_rate must be"):
+            mc_policy_gradient(mdp, pi, learning_rate=bad, **kw)
+    with pytest.raises(TypeError, match="n_iter"):
+        policy_gradient(mdp, pi, learning_rate=0.1, **{**kw, "n_iter": 2.0})
     with pytest.raises(ValueError, match="discount"):
-        policy_gradient(mdp, pi, lr=0.1, discount=1.5, **kw)
+        policy_gradient(mdp, pi, learning_rate=0.1, discount=1.5, **kw)
     with pytest.raises(TypeError, match="Policy"):
-        mc_policy_gradient(mdp, np.zeros((3, 2)), lr=0.1, **kw)
+        mc_policy_gradient(mdp, np.zeros((3, 2)), learning_rate=0.1, **kw)
     with pytest.raises(TypeError, match="TabularMDP or a Gymnasium environment"):
-        mc_policy_gradient(42, pi, lr=0.1, **kw)
+        mc_policy_gradient(42, pi, learning_rate=0.1, **kw)
     with pytest.raises(ValueError, match="2 actions"):
-        mc_policy_gradient(mdp, TabularSoftmax(3, 3), lr=0.1, **kw)
+        mc_policy_gradient(mdp, TabularSoftmax(3, 3), learning_rate=0.1, **kw)
     batch = Sampler(mdp, 2, 3).sample(pi, np.random.default_rng(0))
     with pytest.raises(ValueError, match="no baseline"):
         step_weights(batch, 0.8, estimator="whole", baseline=1.0)
