@@ -8,7 +8,10 @@ The lecture's running example is learning golf; this package makes it literal.
   at once in one pymunk space, with optional :class:`ShotNoise`;
 * :mod:`~ilcourse.sim.golf.env` -- :class:`Golf`, the Gymnasium environment
   (one action per stroke), and :func:`play_hole`;
-* :mod:`~ilcourse.sim.golf.planner` -- :class:`GolfExpert`, the teacher who
+* :mod:`~ilcourse.sim.golf.model` -- :func:`model_shots`, the same rules in NumPy,
+  the fast model the planners predict their candidate shots with;
+* :mod:`~ilcourse.sim.golf.planner` -- :class:`ShotPlanner`, the shot search every
+  planner shares, and :class:`GolfExpert`, the teacher who
   answers "what would you play from here?" for any ball position, and
   :func:`golf_demonstrations`, its play as :class:`ilcourse.mdp.Trajectory` objects.
 
@@ -31,6 +34,7 @@ from .courses import (
     get_course,
 )
 from .env import WATER_PENALTY, Golf, course_image, play_hole
+from .model import model_shots
 from .physics import (
     CAPTURE_SPEED,
     DT,
@@ -44,7 +48,7 @@ from .physics import (
     check_shots,
     simulate_shots,
 )
-from .planner import GolfExpert, golf_demonstrations
+from .planner import MODELS, GolfExpert, ShotPlanner, golf_demonstrations
 
 __all__ = [
     "BALL_RADIUS",
@@ -71,9 +75,12 @@ __all__ = [
     "get_course",
     "check_shots",
     "simulate_shots",
+    "model_shots",
     "Golf",
     "course_image",
     "play_hole",
+    "MODELS",
+    "ShotPlanner",
     "GolfExpert",
     "golf_demonstrations",
 ]

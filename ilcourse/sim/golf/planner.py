@@ -19,11 +19,13 @@ import scipy.sparse.csgraph
 
 from ...mdp import Trajectory
 from ...mdp import validation as check
+from ..episodes import run_episodes
 from .courses import _CLEARANCE, Course, _segment_distance, get_course
-from .env import Golf, play_hole
+from .env import Golf
+from .model import model_shots
 from .physics import HOLED, MAX_POWER, MIN_POWER, WATER, ShotNoise, ShotResult, simulate_shots
 
-__all__ = ["GolfExpert", "golf_demonstrations"]
+__all__ = ["MODELS", "ShotPlanner", "GolfExpert", "golf_demonstrations"]
 
 
 def _geodesic_field(course: Course, spacing: float = 0.1):
@@ -88,27 +90,33 @@ def _segments_cross(pa, pb, w0, w1):
     return (o1 != o2) & (o3 != o4)
 
 
-class GolfExpert:
-    """The teacher: plans a stroke from any ball position by simulating candidate shots.
+MODELS = ("pymunk", "numpy")
+"""How a planner predicts its candidate shots: :func:`simulate_shots` (pymunk, the
+environment's own physics) or :func:`~ilcourse.sim.golf.model.model_shots` (the same
+rules in NumPy; several times faster, and a batch of positions is planned at once)."""
 
-    The planner scores a shot by the strokes it expects to need:
-    ``1`` for the shot, ``0`` more if it is holed, else ``h(p')`` for the
-    position ``p'`` where it stops (or is dropped after going in the water, with
-    ``1`` more for the penalty stroke).  The cost-to-go estimate ``h`` grows
-    with the path length to the hole around cushions and water, sand counting
-    three times (a Dijkstra search on a 10 cm grid): ``h(p) = 1 + D(p) / 6 m``.
-    Search: a coarse sweep of 72 angles x 12 powers, then two rounds of local
-    refinement around the best shots.  With execution noise the best
-    ``finalists`` shots are re-scored as the mean over ``samples`` noisy
-    executions (common random numbers from ``seed``) and the best mean wins,
-    so the teacher prefers shots that still end well when mishit.
+
+class ShotPlanner:
+    """The search every golf planner shares: simulate candidate shots, keep the cheapest.
+
+    A subclass defines :meth:`score`, the cost ``(N,)`` of ``N`` simulated
+    shots (lower is better, in strokes for the teacher).  Search, from a ball
+    position: a coarse sweep of 72 angles x 12 powers, then two rounds of local
+    refinement around the six best shots (9 angles x 7 powers each).  With
+    execution noise the best ``finalists`` shots are re-scored as the mean over
+    ``samples`` noisy executions (common random numbers from ``seed``, the same
+    for every position) and the best mean wins, so the planner prefers shots
+    that still end well when mishit.
 
     Args:
         course: a :class:`Course` or a name.
-        noise: the execution noise the teacher plans for (``None``: plans exactly).
+        noise: the execution noise the planner plans for (``None``: plans exactly).
         samples: noisy executions per finalist.
         finalists: how many shots are re-scored under noise.
         seed: seeds the planner's own noise samples (the plan is deterministic).
+        model: ``"pymunk"`` (predict with the environment's physics) or
+            ``"numpy"`` (with :func:`~ilcourse.sim.golf.model.model_shots`), see
+            :data:`MODELS`.
     """
 
     def __init__(
@@ -119,6 +127,7 @@ class GolfExpert:
         samples: int = 24,
         finalists: int = 12,
         seed: int = 0,
+        model: str = "pymunk",
     ):
         self.course = get_course(course)
         if noise is not None and not isinstance(noise, ShotNoise):
@@ -127,6 +136,131 @@ class GolfExpert:
         self.samples = check.positive_int(samples, "samples")
         self.finalists = check.positive_int(finalists, "finalists")
         self.seed = check.integer(seed, "seed", minimum=0)
+        self.model = check.choice(model, "model", MODELS)
+
+    def score(self, res: ShotResult) -> np.ndarray:
+        """``(N,)``: the cost of each of ``N`` simulated shots (lower is better)."""
+        raise NotImplementedError  # pragma: no cover - every planner defines it
+
+    def _simulate(self, starts, angles, powers) -> ShotResult:
+        if self.model == "numpy":
+            return model_shots(self.course, starts, angles, powers)
+        return simulate_shots(self.course, starts, angles, powers)
+
+    def _evaluate(self, starts, angles, powers):
+        """Candidates ``(M, n)`` from starts ``(M, 2)``: wrapped, clipped, and their scores."""
+        angles = (np.asarray(angles) + math.pi) % (2 * math.pi) - math.pi
+        powers = np.clip(powers, MIN_POWER, MAX_POWER)
+        M, n = angles.shape
+        res = self._simulate(np.repeat(starts, n, axis=0), angles.ravel(), powers.ravel())
+        return angles, powers, self.score(res).reshape(M, n)
+
+    def _search(self, starts: np.ndarray) -> np.ndarray:
+        M = starts.shape[0]
+        A, P = np.meshgrid(
+            np.linspace(-math.pi, math.pi, 72, endpoint=False), np.geomspace(0.4, MAX_POWER, 12)
+        )
+        angles, powers, scores = self._evaluate(
+            starts, np.tile(A.ravel(), (M, 1)), np.tile(P.ravel(), (M, 1))
+        )
+        all_a, all_p, all_s = [angles], [powers], [scores]
+        rows = np.arange(M)[:, None]
+        for da, fp in ((math.radians(5.0), 0.12), (math.radians(1.0), 0.03)):
+            order = np.argsort(scores, axis=1, kind="stable")[:, :6]
+            ga, gp = np.meshgrid(np.linspace(-da, da, 9), np.exp(np.linspace(-fp, fp, 7)))
+            cand_a = (angles[rows, order][:, :, None] + ga.ravel()[None, None]).reshape(M, -1)
+            cand_p = (powers[rows, order][:, :, None] * gp.ravel()[None, None]).reshape(M, -1)
+            angles, powers, scores = self._evaluate(starts, cand_a, cand_p)
+            all_a.append(angles)
+            all_p.append(powers)
+            all_s.append(scores)
+        angles, powers, scores = (np.concatenate(v, axis=1) for v in (all_a, all_p, all_s))
+        if self.noise is None:
+            best = np.argmin(scores, axis=1)
+            return np.column_stack([angles[np.arange(M), best], powers[np.arange(M), best]])
+        top = np.argsort(scores, axis=1, kind="stable")[:, : self.finalists]
+        F, K = top.shape[1], self.samples
+        ca = np.repeat(angles[rows, top], K, axis=1)
+        cp = np.repeat(powers[rows, top], K, axis=1)
+        # The same noise draws for every position: plan(p) does not depend on the batch.
+        noisy = [self.noise.apply(ca[m], cp[m], np.random.default_rng(self.seed)) for m in range(M)]
+        na = (np.array([a for a, _ in noisy]) + math.pi) % (2 * math.pi) - math.pi
+        npow = np.clip(np.array([p for _, p in noisy]), MIN_POWER, MAX_POWER)
+        res = self._simulate(np.repeat(starts, F * K, axis=0), na.ravel(), npow.ravel())
+        mean = self.score(res).reshape(M, F, K).mean(axis=2)
+        best = top[np.arange(M), np.argmin(mean, axis=1)]
+        return np.column_stack([angles[np.arange(M), best], powers[np.arange(M), best]])
+
+    def _check_positions(self, positions, name: str) -> np.ndarray:
+        pos = check.float_array(positions, name, shape=(None, 2))
+        ok = self.course.playable(pos)
+        if not np.all(ok):
+            raise ValueError(f"position {pos[~ok][0]} is not playable on {self.course.name!r}")
+        return pos
+
+    def plan(self, position) -> np.ndarray:
+        """The shot the planner would play from ``position (2,)``: ``(angle, power)`` ``(2,)``."""
+        start = check.float_array(position, "position", shape=(2,))
+        return self._search(self._check_positions(start[None], "position"))[0]
+
+    def plan_many(self, positions) -> np.ndarray:
+        """``(M, 2)`` shots for ``M`` ball positions ``(M, 2)``, each what :meth:`plan` returns.
+
+        With ``model="numpy"`` all the candidates of all positions are predicted in
+        one batch (a ball's prediction does not depend on the others); with
+        ``"pymunk"`` the positions are planned one after the other, because
+        pymunk's sub-steps depend on the fastest ball of a batch.
+        """
+        pos = self._check_positions(positions, "positions")
+        if pos.shape[0] == 0:
+            return np.zeros((0, 2))
+        # Equal positions (every hole's tee) are planned once.
+        unique, back = np.unique(pos, axis=0, return_inverse=True)
+        if self.model == "numpy":
+            return self._search(unique)[back.ravel()]
+        return np.array([self._search(p[None])[0] for p in unique])[back.ravel()]
+
+    def action(self, observation) -> np.ndarray:
+        """The planner's action for an observation of :class:`Golf` (the ball position)."""
+        return self.plan(check.float_array(observation, "observation", shape=(2,)))
+
+    __call__ = action
+
+
+class GolfExpert(ShotPlanner):
+    """The teacher: plans a stroke from any ball position by simulating candidate shots.
+
+    The teacher scores a shot by the strokes it expects to need:
+    ``1`` for the shot, ``0`` more if it is holed, else ``h(p')`` for the
+    position ``p'`` where it stops (or is dropped after going in the water, with
+    ``1`` more for the penalty stroke).  The cost-to-go estimate ``h`` grows
+    with the path length to the hole around cushions and water, sand counting
+    three times (a Dijkstra search on a 10 cm grid): ``h(p) = 1 + D(p) / 6 m``.
+    The search is :class:`ShotPlanner`'s.
+
+    Args:
+        course: a :class:`Course` or a name.
+        noise: the execution noise the teacher plans for (``None``: plans exactly).
+        samples: noisy executions per finalist.
+        finalists: how many shots are re-scored under noise.
+        seed: seeds the planner's own noise samples (the plan is deterministic).
+        model: how candidate shots are predicted, ``"pymunk"`` or ``"numpy"``
+            (:data:`MODELS`).
+    """
+
+    def __init__(
+        self,
+        course,
+        *,
+        noise: ShotNoise | None = None,
+        samples: int = 24,
+        finalists: int = 12,
+        seed: int = 0,
+        model: str = "pymunk",
+    ):
+        super().__init__(
+            course, noise=noise, samples=samples, finalists=finalists, seed=seed, model=model
+        )
         self._xs, self._ys, self._D = _geodesic_field(self.course)
         finite = np.isfinite(self._D)
         self._D[~finite] = self._D[finite].max() * 2 if finite.any() else 100.0
@@ -139,60 +273,12 @@ class GolfExpert:
         iy = np.clip(np.round((p[:, 1] - self._ys[0]) / sp).astype(int), 0, self._ys.size - 1)
         return 1.0 + self._D[iy, ix] / 6.0
 
-    def _score(self, start, res: ShotResult) -> np.ndarray:
+    def score(self, res: ShotResult) -> np.ndarray:
+        """``(N,)`` expected strokes: 1, plus ``h`` where the ball rests, plus 1 for water."""
         score = 1.0 + self.cost_to_go(res.final)
         score[res.outcome == HOLED] = 1.0
         score[res.outcome == WATER] += 1.0
         return score
-
-    def _evaluate(self, start, angles, powers):
-        angles = (np.asarray(angles) + math.pi) % (2 * math.pi) - math.pi
-        powers = np.clip(powers, MIN_POWER, MAX_POWER)
-        starts = np.repeat(start[None], angles.size, axis=0)
-        res = simulate_shots(self.course, starts, angles, powers)
-        return angles, powers, self._score(start, res)
-
-    def plan(self, position) -> np.ndarray:
-        """The shot the teacher would play from ``position (2,)``: ``(angle, power)`` ``(2,)``."""
-        start = check.float_array(position, "position", shape=(2,))
-        if not self.course.playable(start)[0]:
-            raise ValueError(f"position {start} is not playable on {self.course.name!r}")
-        A, P = np.meshgrid(
-            np.linspace(-math.pi, math.pi, 72, endpoint=False), np.geomspace(0.4, MAX_POWER, 12)
-        )
-        angles, powers, scores = self._evaluate(start, A.ravel(), P.ravel())
-        all_a, all_p, all_s = [angles], [powers], [scores]
-        for da, fp in ((math.radians(5.0), 0.12), (math.radians(1.0), 0.03)):
-            order = np.argsort(scores, kind="stable")[:6]
-            ga, gp = np.meshgrid(np.linspace(-da, da, 9), np.exp(np.linspace(-fp, fp, 7)))
-            cand_a = (angles[order][:, None] + ga.ravel()[None]).ravel()
-            cand_p = (powers[order][:, None] * gp.ravel()[None]).ravel()
-            angles, powers, scores = self._evaluate(start, cand_a, cand_p)
-            all_a.append(angles)
-            all_p.append(powers)
-            all_s.append(scores)
-        angles, powers, scores = (np.concatenate(v) for v in (all_a, all_p, all_s))
-        if self.noise is None:
-            best = int(np.argmin(scores))
-            return np.array([angles[best], powers[best]])
-        top = np.argsort(scores, kind="stable")[: self.finalists]
-        rng = np.random.default_rng(self.seed)
-        K = self.samples
-        ca = np.repeat(angles[top], K)
-        cp = np.repeat(powers[top], K)
-        na, npow = self.noise.apply(ca, cp, rng)
-        na = (na + math.pi) % (2 * math.pi) - math.pi
-        npow = np.clip(npow, MIN_POWER, MAX_POWER)
-        res = simulate_shots(self.course, np.repeat(start[None], ca.size, axis=0), na, npow)
-        mean = self._score(start, res).reshape(top.size, K).mean(axis=1)
-        best = top[int(np.argmin(mean))]
-        return np.array([angles[best], powers[best]])
-
-    def action(self, observation) -> np.ndarray:
-        """The teacher's action for an observation of :class:`Golf` (the ball position)."""
-        return self.plan(check.float_array(observation, "observation", shape=(2,)))
-
-    __call__ = action
 
 
 def golf_demonstrations(
@@ -215,6 +301,12 @@ def golf_demonstrations(
         expert: the teacher (default ``GolfExpert(course, noise=noise)``).
         max_strokes: the stroke limit per hole.
         seed: episode ``i`` is played with ``reset(seed=seed + i)``.
+
+    The ``n`` holes are played together (:func:`~ilcourse.sim.run_episodes`): at
+    every stroke the teacher plans all the balls still in play with one
+    :meth:`ShotPlanner.plan_many` call, which with ``model="numpy"`` predicts
+    their candidate shots in one batch.  Each hole is the one
+    ``play_hole(env, expert, seed=seed + i)`` would play.
         state_only: return the state-only form (Eq. 5) instead of state-action (Eq. 6).
 
     Returns:
@@ -226,9 +318,7 @@ def golf_demonstrations(
     seed = check.integer(seed, "seed", minimum=0)
     course = get_course(course)
     expert = GolfExpert(course, noise=noise) if expert is None else expert
-    env = Golf(course, noise=noise, max_strokes=max_strokes)
-    demos = []
-    for i in range(n):
-        traj, _ = play_hole(env, expert, seed=seed + i)
-        demos.append(traj.state_only() if state_only else traj)
-    return demos
+    envs = [Golf(course, noise=noise, max_strokes=max_strokes) for _ in range(n)]
+    episodes = run_episodes(envs, expert.plan_many, [seed + i for i in range(n)])
+    demos = [ep.trajectory for ep in episodes]
+    return [d.state_only() for d in demos] if state_only else demos
