@@ -49,15 +49,28 @@ from pathlib import Path
 import numpy as np
 import scipy.sparse as sp
 
-from ..mdp import TabularMDP, Trajectory
+from ..mdp import TabularMDP, Trajectory, value_iteration
 from ..mdp import validation as check
-from .golf import HOLED, MAX_POWER, MIN_POWER, RASTER, WATER, ShotNoise, get_course, simulate_shots
+from .golf import (
+    HOLED,
+    MAX_POWER,
+    MIN_POWER,
+    MODELS,
+    RASTER,
+    WATER,
+    ShotNoise,
+    ShotPlanner,
+    get_course,
+    model_shots,
+    simulate_shots,
+)
 
 __all__ = [
     "FEATURE_NAMES",
     "TRUE_REWARD_WEIGHTS",
     "DEFAULT_POWERS",
     "GolfGrid",
+    "ValueMapPlanner",
     "golf_mdp",
     "cache_dir",
 ]
@@ -207,6 +220,27 @@ class GolfGrid:
             s = np.where(np.asarray(outcomes) == HOLED, self.holed, s)
         return s
 
+    def result_states(self, res) -> np.ndarray:
+        """``(N,)``: the state each of ``N`` simulated shots (a ``ShotResult``) ends in.
+
+        Holed balls are in the holed state; with water states, a ball that went
+        into the water is in the "in the water" state of the cell where it went
+        in; every other ball is in the cell where it came to rest.
+        """
+        dest = self.cell_of(res.final)
+        dest[res.outcome == HOLED] = self.holed
+        wet = np.nonzero(res.outcome == WATER)[0] if self.has_water_states else np.zeros(0, int)
+        if wet.size:
+            # The cell where the ball went in, read at the centre of its raster pixel
+            # (the same pixels that define which cells hold water).
+            splash = (np.floor(res.splash[wet] / RASTER) + 0.5) * RASTER
+            splash = np.minimum(splash, self.course.size)
+            w_state = self.water_state[self.cell_of(splash)]
+            if np.any(w_state < 0):  # pragma: no cover - the raster guarantees a water cell
+                raise RuntimeError("a ball went into water in a cell that holds none")
+            dest[wet] = w_state
+        return dest
+
     def features(self) -> np.ndarray:
         """``(n_states, 7)``: the state features of :data:`FEATURE_NAMES`."""
         c = self.course
@@ -290,6 +324,7 @@ def golf_mdp(
     seed: int = 0,
     water_states: bool = True,
     cache: bool = True,
+    model: str = "pymunk",
 ) -> TabularMDP:
     """A course as a tabular MDP, with transitions estimated by simulating every shot.
 
@@ -323,6 +358,9 @@ def golf_mdp(
         seed: seeds the sample points and the noise.
         water_states: add the "in the water" states (courses with water only).
         cache: read and write the on-disk cache (:func:`cache_dir`).
+        model: simulate the balls with pymunk (``"pymunk"``, the environment's
+            physics) or with :func:`~ilcourse.sim.golf.model_shots` (``"numpy"``, the
+            same rules, several times faster); see :data:`~ilcourse.sim.golf.MODELS`.
 
     Returns:
         A :class:`~ilcourse.mdp.TabularMDP` (transitions ``(S*A, S)`` sparse), the
@@ -335,6 +373,7 @@ def golf_mdp(
         raise TypeError(f"noise must be a ShotNoise or None, got {type(noise).__name__}")
     seed = check.integer(seed, "seed", minimum=0)
     discount = check.probability(discount, "discount")
+    model = check.choice(model, "model", MODELS)
     S = g.n_states
     initial = np.zeros(S)
     initial[g.cell_of(np.array(g.course.tee))[0]] = 1.0
@@ -347,14 +386,16 @@ def golf_mdp(
         features=g.features(),
         terminal=terminal,
     )
-    key = repr((_VERSION, g.key(), samples, repr(noise), seed))
+    key = repr(
+        (_VERSION, g.key(), samples, repr(noise), seed) + ((model,) if model != "pymunk" else ())
+    )
     digest = hashlib.sha256(key.encode()).hexdigest()[:20]
     path = cache_dir() / f"golf_mdp_{digest}.npz"
     if cache:
         mdp = _read_cache(path, key, (S * g.n_actions, S), fields)
         if mdp is not None:
             return mdp
-    T = _estimate_transitions(g, *_simulate_balls(g, samples, noise, seed), samples)
+    T = _estimate_transitions(g, *_simulate_balls(g, samples, noise, seed, model), samples)
     if cache:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(f".{os.getpid()}.tmp.npz")
@@ -382,7 +423,7 @@ def _read_cache(path: Path, key: str, shape: tuple[int, int], fields: dict):
         return None
 
 
-def _simulate_balls(g: GolfGrid, samples: int, noise, seed: int):
+def _simulate_balls(g: GolfGrid, samples: int, noise, seed: int, model: str = "pymunk"):
     """Play every shot ``samples`` times from every cell that has playable points.
 
     Returns:
@@ -401,30 +442,22 @@ def _simulate_balls(g: GolfGrid, samples: int, noise, seed: int):
     starts = np.broadcast_to(pts[live][:, None, :, :], (live.size, A, K, 2)).reshape(-1, 2)
     angles = np.broadcast_to(g.shots[None, :, None, 0], (live.size, A, K)).reshape(-1)
     powers = np.broadcast_to(g.shots[None, :, None, 1], (live.size, A, K)).reshape(-1)
-    res = simulate_shots(
-        g.course,
-        starts,
-        angles,
-        powers,
-        noise=noise,
-        rng=rng if noise is not None else None,
-        tiles=min(64, A * K),
-    )
+    if model == "numpy":
+        res = model_shots(g.course, starts, angles, powers, noise=noise, rng=rng)
+    else:
+        res = simulate_shots(
+            g.course,
+            starts,
+            angles,
+            powers,
+            noise=noise,
+            rng=rng if noise is not None else None,
+            tiles=min(64, A * K),
+        )
     pairs = np.repeat(live, A * K) * A + np.tile(np.repeat(np.arange(A), K), live.size)
-    dest = g.cell_of(res.final)
-    dest[res.outcome == HOLED] = g.holed
+    dest = g.result_states(res)
     wet = np.nonzero(res.outcome == WATER)[0] if g.has_water_states else np.zeros(0, int)
-    drops = np.zeros((2, 0), dtype=np.int64)
-    if wet.size:
-        # The cell where the ball went in, read at the centre of its raster pixel
-        # (the same pixels that define which cells hold water).
-        splash = (np.floor(res.splash[wet] / RASTER) + 0.5) * RASTER
-        splash = np.minimum(splash, g.course.size)
-        w_state = g.water_state[g.cell_of(splash)]
-        if np.any(w_state < 0):  # pragma: no cover - the raster guarantees a water cell
-            raise RuntimeError("a ball went into water in a cell that holds none")
-        drops = np.stack([w_state, dest[wet]])
-        dest[wet] = w_state
+    drops = np.stack([dest[wet], g.cell_of(res.final[wet])])
     return pairs, dest, drops, has
 
 
@@ -483,3 +516,65 @@ def _estimate_transitions(
     cols = np.concatenate([cells.col, water.col, np.repeat(stuck, A)])
     vals = np.concatenate([cells.data, water.data, np.ones(stuck.size * A)])
     return sp.csr_array((vals, (rows, cols)), shape=(S * A, S))
+
+
+class ValueMapPlanner(ShotPlanner):
+    """Continuous shots aimed by a tabular value map: plan with any state reward on a course.
+
+    The grid's MDP says *where* the ball should go; the shot search of
+    :class:`~ilcourse.sim.golf.ShotPlanner` finds *how* to send it there.  A
+    candidate shot is simulated and scored by minus the value of the state it
+    ends in (:meth:`GolfGrid.result_states`: a cell, holed, or an "in the water"
+    state), so the planner plays the continuous shot that maximises
+    ``V(s')``, the value of ``reward`` planned on the grid.  With the
+    stroke-counting reward this is one step of lookahead on the grid's
+    strokes-to-go; with a learned reward it is how the learner acts on a course.
+
+    Args:
+        grid: the :class:`GolfGrid` of the MDP the values come from.
+        values: ``(S,)`` state values on that grid, e.g. ``value_iteration(...).V``.
+        noise, samples, finalists, seed, model: the search's, as in
+            :class:`~ilcourse.sim.golf.ShotPlanner` (``model="numpy"`` by default).
+    """
+
+    def __init__(
+        self,
+        grid: GolfGrid,
+        values,
+        *,
+        noise: ShotNoise | None = None,
+        samples: int = 24,
+        finalists: int = 12,
+        seed: int = 0,
+        model: str = "numpy",
+    ):
+        if not isinstance(grid, GolfGrid):
+            raise TypeError(f"grid must be a GolfGrid, got {type(grid).__name__}")
+        super().__init__(
+            grid.course, noise=noise, samples=samples, finalists=finalists, seed=seed, model=model
+        )
+        self.grid = grid
+        self.values = check.float_array(values, "values", shape=(grid.n_states,))
+
+    @classmethod
+    def from_reward(
+        cls, mdp: TabularMDP, grid: GolfGrid, reward, *, discount: float = 0.9, **search
+    ) -> ValueMapPlanner:
+        """Plan ``reward (S,)`` on ``mdp`` (value iteration with ``discount``) and aim by it.
+
+        ``mdp`` must be the MDP of ``grid`` (``golf_mdp`` with the same grid
+        arguments); ``search`` goes to the constructor (``noise=...`` etc.).
+        """
+        check.tabular_mdp(mdp)
+        if mdp.n_states != grid.n_states:
+            raise ValueError(
+                f"mdp has {mdp.n_states} states but the grid {grid.n_states}: "
+                "build both with the same course and grid arguments"
+            )
+        discount = check.probability(discount, "discount")
+        values = value_iteration(mdp.replace(discount=discount), reward, tol=1e-8).V
+        return cls(grid, values, **search)
+
+    def score(self, res) -> np.ndarray:
+        """``(N,)``: ``-V(s')`` for the state ``s'`` each simulated shot ends in."""
+        return -self.values[self.grid.result_states(res)]

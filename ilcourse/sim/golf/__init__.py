@@ -33,7 +33,7 @@ from .courses import (
     course_names,
     get_course,
 )
-from .env import WATER_PENALTY, Golf, course_image, play_hole
+from .env import WATER_PENALTY, Golf, course_image, play_hole, play_holes
 from .model import model_shots
 from .physics import (
     CAPTURE_SPEED,
@@ -79,6 +79,7 @@ __all__ = [
     "Golf",
     "course_image",
     "play_hole",
+    "play_holes",
     "MODELS",
     "ShotPlanner",
     "GolfExpert",

@@ -28,11 +28,12 @@ from .physics import (
     STOPPED,
     WATER,
     ShotNoise,
+    _play,
     check_shots,
     simulate_shots,
 )
 
-__all__ = ["WATER_PENALTY", "Golf", "course_image", "play_hole"]
+__all__ = ["WATER_PENALTY", "Golf", "course_image", "play_hole", "play_holes"]
 
 WATER_PENALTY = 1.0
 
@@ -227,3 +228,83 @@ def play_hole(env: Golf, policy, *, seed: int | None = None, start=None) -> tupl
         options=None if start is None else {"position": start},
     )
     return ep.trajectory, [info["path"] for info in ep.infos]
+
+
+def play_holes(
+    course,
+    policy,
+    seeds,
+    *,
+    noise: ShotNoise | None = None,
+    max_strokes: int = 10,
+) -> list[Trajectory]:
+    """Play one hole per seed, all together, executing each stroke's shots in one batch.
+
+    The rules are :class:`Golf`'s: hole ``i`` is a ``Golf(course, noise=noise,
+    max_strokes=max_strokes)`` reset with ``seed=seeds[i]``, and its execution
+    noise is drawn from that environment's generator, exactly as its ``step``
+    draws it.  What differs is only the physics call: the shots of all holes
+    still in play go to pymunk in one :func:`simulate_shots` space (one call per
+    stroke instead of one per hole and stroke, which is what makes evaluating a
+    planner on many holes affordable).  A ball's path is then the same as when
+    it is played alone except where it touches a cushion, because pymunk splits
+    every step by the fastest ball of the space; ``tests/sim/test_golf.py``
+    measures how close :func:`play_hole` and this function come.
+
+    Args:
+        course: a :class:`Course` or a name.
+        policy: the batched policy, ``positions (n, 2) -> shots (n, 2)``, e.g.
+            :meth:`~ilcourse.sim.golf.ShotPlanner.plan_many`.
+        seeds: one reset seed per hole (non-negative integers).
+        noise: the execution noise (``None``: exact shots).
+        max_strokes: the stroke limit (shots; penalties are counted, not played).
+
+    Returns:
+        One :class:`~ilcourse.mdp.Trajectory` per seed, in the recording
+        convention of :func:`play_hole` (``-rewards.sum()`` counts the strokes).
+    """
+    seeds = [check.integer(s, f"seeds[{i}]", minimum=0) for i, s in enumerate(seeds)]
+    if not seeds:
+        raise ValueError("give at least one seed")
+    if not callable(policy):
+        raise TypeError(
+            f"policy must be a callable positions -> shots, got {type(policy).__name__}"
+        )
+    envs = [Golf(course, noise=noise, max_strokes=max_strokes) for _ in seeds]
+    for env, s in zip(envs, seeds):
+        env.reset(seed=s)
+    course = envs[0].course
+    states = [[env.position] for env in envs]
+    actions = [[] for _ in envs]
+    rewards = [[0.0] for _ in envs]
+    alive = list(range(len(envs)))
+    while alive:
+        pos = np.array([states[i][-1] for i in alive])
+        shots = np.asarray(policy(pos), dtype=np.float64)
+        if shots.shape != (len(alive), 2):
+            raise ValueError(
+                f"policy returned shots of shape {shots.shape} for {len(alive)} positions, "
+                f"expected ({len(alive)}, 2)"
+            )
+        a, p = check_shots(shots[:, 0], shots[:, 1])
+        if noise is not None:
+            drawn = [
+                noise.apply(a[k : k + 1], p[k : k + 1], envs[i].np_random)
+                for k, i in enumerate(alive)
+            ]
+            a = np.concatenate([d[0] for d in drawn])
+            p = np.concatenate([d[1] for d in drawn])
+        res = _play(course, pos, a, p)
+        still = []
+        for k, i in enumerate(alive):
+            outcome = int(res.outcome[k])
+            states[i].append(res.final[k].copy())
+            actions[i].append(shots[k].copy())
+            rewards[i].append(-1.0 - (WATER_PENALTY if outcome == WATER else 0.0))
+            if outcome != HOLED and len(actions[i]) < max_strokes:
+                still.append(i)
+        alive = still
+    return [
+        Trajectory(np.array(s), np.array(a), np.array(r))
+        for s, a, r in zip(states, actions, rewards)
+    ]

@@ -183,6 +183,12 @@ def simulate_shots(
     if noise is not None:
         check.generator(rng, "rng")  # noisy shots draw their errors from it
         a, p = noise.apply(a, p, rng)
+    return _play(course, starts, a, p, record_every, tiles)
+
+
+def _play(course, starts, a, p, record_every=None, tiles=None) -> ShotResult:
+    """:func:`simulate_shots` after validation and noise: the shots as executed."""
+    N = a.shape[0]
     if N == 0:
         empty = np.zeros((0, 2))
         return ShotResult(empty, np.zeros(0, np.int64), np.zeros(0, np.int64), None, empty)
