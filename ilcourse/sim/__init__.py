@@ -7,10 +7,12 @@
   :class:`CartPoleLQR` -- its LQR expert; :func:`count_balanced`.
 * :mod:`ilcourse.sim.golf` -- :class:`Course` and :data:`COURSES` (putting greens
   as data), :func:`simulate_shots` (many shots at once), :class:`Golf` (the env),
-  :func:`play_hole`, :class:`GolfExpert` (the teacher) and
+  :func:`play_hole` and :func:`play_holes` (many holes at once), :class:`GolfExpert`
+  (the teacher) and
   :func:`golf_demonstrations` (its play as :class:`ilcourse.mdp.Trajectory` objects).
 * :func:`golf_mdp` -- a course as a :class:`ilcourse.mdp.TabularMDP`;
-  :class:`GolfGrid` -- its cells, shots, state layout and features.
+  :class:`GolfGrid` -- its cells, shots, state layout and features;
+  :class:`ValueMapPlanner` -- continuous shots aimed by a value map on that grid.
 * :mod:`ilcourse.sim.render` -- drawings and ``to_jshtml`` animations.
 """
 
@@ -38,9 +40,17 @@ from .golf import (
     get_course,
     golf_demonstrations,
     play_hole,
+    play_holes,
     simulate_shots,
 )
-from .tabular import FEATURE_NAMES, TRUE_REWARD_WEIGHTS, GolfGrid, cache_dir, golf_mdp
+from .tabular import (
+    FEATURE_NAMES,
+    TRUE_REWARD_WEIGHTS,
+    GolfGrid,
+    ValueMapPlanner,
+    cache_dir,
+    golf_mdp,
+)
 
 __all__ = [
     "Episode",
@@ -67,10 +77,12 @@ __all__ = [
     "get_course",
     "golf_demonstrations",
     "play_hole",
+    "play_holes",
     "simulate_shots",
     "FEATURE_NAMES",
     "TRUE_REWARD_WEIGHTS",
     "GolfGrid",
+    "ValueMapPlanner",
     "cache_dir",
     "golf_mdp",
 ]

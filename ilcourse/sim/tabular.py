@@ -533,8 +533,9 @@ class ValueMapPlanner(ShotPlanner):
     Args:
         grid: the :class:`GolfGrid` of the MDP the values come from.
         values: ``(S,)`` state values on that grid, e.g. ``value_iteration(...).V``.
-        noise, samples, finalists, seed, model: the search's, as in
-            :class:`~ilcourse.sim.golf.ShotPlanner` (``model="numpy"`` by default).
+        noise, samples, finalists, seed, model, n_angles, n_powers, n_best: the
+            search's, as in :class:`~ilcourse.sim.golf.ShotPlanner` (here
+            ``model="numpy"`` by default).
     """
 
     def __init__(
@@ -547,11 +548,22 @@ class ValueMapPlanner(ShotPlanner):
         finalists: int = 12,
         seed: int = 0,
         model: str = "numpy",
+        n_angles: int = 72,
+        n_powers: int = 12,
+        n_best: int = 6,
     ):
         if not isinstance(grid, GolfGrid):
             raise TypeError(f"grid must be a GolfGrid, got {type(grid).__name__}")
         super().__init__(
-            grid.course, noise=noise, samples=samples, finalists=finalists, seed=seed, model=model
+            grid.course,
+            noise=noise,
+            samples=samples,
+            finalists=finalists,
+            seed=seed,
+            model=model,
+            n_angles=n_angles,
+            n_powers=n_powers,
+            n_best=n_best,
         )
         self.grid = grid
         self.values = check.float_array(values, "values", shape=(grid.n_states,))

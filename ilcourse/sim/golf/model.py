@@ -84,6 +84,16 @@ def _rasters(course: Course) -> tuple[np.ndarray, np.ndarray]:
     return np.maximum(out, 0.0), walls - 2 * RASTER
 
 
+@lru_cache(maxsize=32)
+def _table(course: Course) -> tuple[np.ndarray, tuple[int, int]]:
+    """``(ny * nx, 6)`` per raster pixel: water, slope ``x``, slope ``y``, rolling
+    resistance, clearance and cushion distance (:func:`_rasters`); and ``(ny, nx)``."""
+    terr = course.terrain
+    clearance, walls = _rasters(course)
+    fields = (terr.water.astype(float), terr.slope_x, terr.slope_y, terr.decel, clearance, walls)
+    return np.stack([f.ravel() for f in fields], axis=1), terr.water.shape
+
+
 def _closest(px, py, seg):
     """Closest points on segments ``seg (M, 4)`` to points ``(n,)``: ``(cx, cy)`` ``(n, M)``."""
     ax, ay, bx, by = (seg[:, i][None, :] for i in range(4))
@@ -158,8 +168,8 @@ def model_shots(
         check.generator(rng, "rng")
         a, p = noise.apply(a, p, rng)
     seg = np.array([[*s0, *s1] for s0, s1 in course.cushions()], dtype=np.float64)
-    terrain = course.terrain
-    clearance, walls = _rasters(course)
+    table, shape = _table(course)
+    top = np.array([shape[1] - 1, shape[0] - 1])
     hole = np.array(course.hole)
     pos = starts.copy()
     prev = starts.copy()
@@ -173,64 +183,65 @@ def model_shots(
     k = 0
     while True:
         p_l, v_l = pos[idx], v[idx]
-        speed = np.hypot(v_l[:, 0], v_l[:, 1])
-        holed = (np.hypot(p_l[:, 0] - hole[0], p_l[:, 1] - hole[1]) < HOLE_RADIUS) & (
-            speed < CAPTURE_SPEED
-        )
-        water, _, sx, sy, decel = terrain.lookup(p_l)
-        wet = water & ~holed
-        outcome[idx[holed]] = HOLED
-        final[idx[holed]] = hole
-        outcome[idx[wet]] = WATER
-        splash[idx[wet]] = p_l[wet]
-        final[idx[wet]] = prev[idx[wet]]
-        vx = v_l[:, 0] + sx * DT
-        vy = v_l[:, 1] + sy * DT
-        sp = np.hypot(vx, vy)
-        drop = decel * DT
+        cell = np.clip((p_l / RASTER).astype(np.int64), 0, top)
+        # water, slope_x, slope_y, decel, clearance, walls at each ball (one gather)
+        terr = table[cell[:, 1] * shape[1] + cell[:, 0]]
+        speed2 = np.einsum("ij,ij->i", v_l, v_l)
+        d = p_l - hole
+        holed = (np.einsum("ij,ij->i", d, d) < HOLE_RADIUS**2) & (speed2 < CAPTURE_SPEED**2)
+        wet = (terr[:, 0] > 0) & ~holed
+        if holed.any():
+            outcome[idx[holed]] = HOLED
+            final[idx[holed]] = hole
+        if wet.any():
+            outcome[idx[wet]] = WATER
+            splash[idx[wet]] = p_l[wet]
+            final[idx[wet]] = prev[idx[wet]]
+        vn = v_l + terr[:, 1:3] * DT
+        sp = np.sqrt(np.einsum("ij,ij->i", vn, vn))
+        drop = terr[:, 3] * DT
         stops = (sp <= drop) & ~holed & ~wet
         final[idx[stops]] = p_l[stops]
         keep = ~(holed | wet | stops)
-        scale = 1.0 - drop[keep] / sp[keep]
         idx = idx[keep]
         if idx.size == 0 or k >= max_steps:
             steps[idx] += 1
             final[idx] = pos[idx]
             break
         pk = p_l[keep]
-        vk = np.column_stack([vx[keep] * scale, vy[keep] * scale])
         spk = sp[keep]
+        dd = drop[keep]
+        vk = vn[keep] * (1.0 - dd / spk)[:, None]
+        terr = terr[keep]
         prev[idx] = pk
         # Leaps: on flat terrain far from anything, m steps of the rule
         # |v| <- |v| - d DT, p <- p + v DT have the closed form
         # p_m = p + u DT (m s - d DT m (m + 1) / 2), |v_m| = s - m d DT, as long as
         # s - m d DT > 0 (the ball does not stop) and the path stays on that terrain.
-        iy, ix = terrain.index(pk)
-        room = clearance[iy, ix]
-        dd = drop[keep]
-        m = np.minimum(np.floor(room / (spk * DT)), np.ceil(spk / dd) - 1)
+        m = np.minimum(np.floor(terr[:, 4] / (spk * DT)), np.ceil(spk / dd) - 1)
         leap = m >= 2
-        m = np.where(leap, m, 1.0)
-        steps[idx] += m.astype(np.int64)
+        steps[idx] += 1
         if leap.any():
-            ml, sl, dl = m[leap], spk[leap], dd[leap]
-            u = vk[leap] / (sl - dl)[:, None]
+            li = np.nonzero(leap)[0]
+            ml, sl, dl = m[li], spk[li], dd[li]
+            steps[idx[li]] += (ml - 1).astype(np.int64)
+            u = vk[li] / (sl - dl)[:, None]
             dist_before = DT * ((ml - 1) * sl - dl * (ml - 1) * ml / 2)
             dist = DT * (ml * sl - dl * ml * (ml + 1) / 2)
-            prev[idx[leap]] = pk[leap] + u * dist_before[:, None]
-            pk[leap] += u * dist[:, None]
-            vk[leap] = u * (sl - ml * dl)[:, None]
+            prev[idx[li]] = pk[li] + u * dist_before[:, None]
+            pk[li] += u * dist[:, None]
+            vk[li] = u * (sl - ml * dl)[:, None]
         # Balls that cannot reach a cushion within this step move freely.
-        near = (walls[iy, ix] < spk * DT + 1e-3) & ~leap
+        near = (terr[:, 5] < spk * DT + 1e-3) & ~leap
         free = ~near & ~leap
         pk[free] += vk[free] * DT
         if near.any():
             n_sub = max(1, int(math.ceil(float(spk[near].max()) * DT / MAX_STEP_MOVE)))
-            pn, vn = pk[near], vk[near]
+            pn, vn_ = pk[near], vk[near]
             for _ in range(n_sub):
-                pn += vn * (DT / n_sub)
-                _bounce(pn, vn, seg)
-            pk[near], vk[near] = pn, vn
+                pn += vn_ * (DT / n_sub)
+                _bounce(pn, vn_, seg)
+            pk[near], vk[near] = pn, vn_
         pos[idx] = pk
         v[idx] = vk
         k += 1

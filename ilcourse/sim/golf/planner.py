@@ -101,8 +101,9 @@ class ShotPlanner:
 
     A subclass defines :meth:`score`, the cost ``(N,)`` of ``N`` simulated
     shots (lower is better, in strokes for the teacher).  Search, from a ball
-    position: a coarse sweep of 72 angles x 12 powers, then two rounds of local
-    refinement around the six best shots (9 angles x 7 powers each).  With
+    position: a coarse sweep of ``n_angles`` x ``n_powers`` shots (72 x 12), then
+    two rounds of local refinement around the ``n_best`` (6) best shots (9 angles
+    x 7 powers each).  With
     execution noise the best ``finalists`` shots are re-scored as the mean over
     ``samples`` noisy executions (common random numbers from ``seed``, the same
     for every position) and the best mean wins, so the planner prefers shots
@@ -117,6 +118,8 @@ class ShotPlanner:
         model: ``"pymunk"`` (predict with the environment's physics) or
             ``"numpy"`` (with :func:`~ilcourse.sim.golf.model.model_shots`), see
             :data:`MODELS`.
+        n_angles, n_powers: the coarse sweep's directions and launch speeds.
+        n_best: how many of the best shots each refinement round searches around.
     """
 
     def __init__(
@@ -128,6 +131,9 @@ class ShotPlanner:
         finalists: int = 12,
         seed: int = 0,
         model: str = "pymunk",
+        n_angles: int = 72,
+        n_powers: int = 12,
+        n_best: int = 6,
     ):
         self.course = get_course(course)
         if noise is not None and not isinstance(noise, ShotNoise):
@@ -137,6 +143,9 @@ class ShotPlanner:
         self.finalists = check.positive_int(finalists, "finalists")
         self.seed = check.integer(seed, "seed", minimum=0)
         self.model = check.choice(model, "model", MODELS)
+        self.n_angles = check.positive_int(n_angles, "n_angles")
+        self.n_powers = check.positive_int(n_powers, "n_powers")
+        self.n_best = check.positive_int(n_best, "n_best")
 
     def score(self, res: ShotResult) -> np.ndarray:
         """``(N,)``: the cost of each of ``N`` simulated shots (lower is better)."""
@@ -158,7 +167,8 @@ class ShotPlanner:
     def _search(self, starts: np.ndarray) -> np.ndarray:
         M = starts.shape[0]
         A, P = np.meshgrid(
-            np.linspace(-math.pi, math.pi, 72, endpoint=False), np.geomspace(0.4, MAX_POWER, 12)
+            np.linspace(-math.pi, math.pi, self.n_angles, endpoint=False),
+            np.geomspace(0.4, MAX_POWER, self.n_powers),
         )
         angles, powers, scores = self._evaluate(
             starts, np.tile(A.ravel(), (M, 1)), np.tile(P.ravel(), (M, 1))
@@ -166,7 +176,7 @@ class ShotPlanner:
         all_a, all_p, all_s = [angles], [powers], [scores]
         rows = np.arange(M)[:, None]
         for da, fp in ((math.radians(5.0), 0.12), (math.radians(1.0), 0.03)):
-            order = np.argsort(scores, axis=1, kind="stable")[:, :6]
+            order = np.argsort(scores, axis=1, kind="stable")[:, : self.n_best]
             ga, gp = np.meshgrid(np.linspace(-da, da, 9), np.exp(np.linspace(-fp, fp, 7)))
             cand_a = (angles[rows, order][:, :, None] + ga.ravel()[None, None]).reshape(M, -1)
             cand_p = (powers[rows, order][:, :, None] * gp.ravel()[None, None]).reshape(M, -1)
