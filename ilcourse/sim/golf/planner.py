@@ -256,6 +256,7 @@ class GolfExpert(ShotPlanner):
         seed: seeds the planner's own noise samples (the plan is deterministic).
         model: how candidate shots are predicted, ``"pymunk"`` or ``"numpy"``
             (:data:`MODELS`).
+        n_angles, n_powers, n_best: the size of the search (:class:`ShotPlanner`).
     """
 
     def __init__(
@@ -267,9 +268,20 @@ class GolfExpert(ShotPlanner):
         finalists: int = 12,
         seed: int = 0,
         model: str = "pymunk",
+        n_angles: int = 72,
+        n_powers: int = 12,
+        n_best: int = 6,
     ):
         super().__init__(
-            course, noise=noise, samples=samples, finalists=finalists, seed=seed, model=model
+            course,
+            noise=noise,
+            samples=samples,
+            finalists=finalists,
+            seed=seed,
+            model=model,
+            n_angles=n_angles,
+            n_powers=n_powers,
+            n_best=n_best,
         )
         self._xs, self._ys, self._D = _geodesic_field(self.course)
         finite = np.isfinite(self._D)
