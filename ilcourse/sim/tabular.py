@@ -36,6 +36,11 @@ The default reward counts strokes: ``R = -1`` per stroke (``-2`` in an
 linear in the features, ``R = -phi_in_play - phi_water``
 (:data:`TRUE_REWARD_WEIGHTS`).  Built MDPs are cached on disk (see
 :func:`cache_dir`).
+
+Acting on a course with a reward: the greedy policy over the grid's few
+discrete shots cannot aim at the hole.  :class:`ValueMapPlanner` keeps the
+grid for the values ``V`` of a reward and chooses continuous shots by
+simulation, maximising ``V`` of the state where the ball ends.
 """
 
 from __future__ import annotations
@@ -331,7 +336,8 @@ def golf_mdp(
     From ``samples`` random playable points in each cell (the same points
     for every shot), each of the ``n_angles x len(powers)`` shots is played
     once with execution ``noise``; all ``cells x shots x samples`` balls run
-    together in one pymunk space (:func:`~ilcourse.sim.simulate_shots`).
+    together in one pymunk space (:func:`~ilcourse.sim.simulate_shots`), or in one
+    call of its NumPy model with ``model="numpy"``.
     ``T(s' | s, a)`` is the fraction of the balls from cell ``s`` and shot
     ``a`` that end in ``s'`` (a cell, holed, or the "in the water" state of
     the cell where the ball went in).  Cells with no playable point (under water, say)

@@ -1,12 +1,14 @@
 """The teacher: a shot planner that answers "what would you play from here?".
 
-:class:`GolfExpert` plans a stroke from any ball position by simulating
-candidate shots (:func:`~ilcourse.sim.golf.simulate_shots`) and scoring them
-with a cost-to-go estimate from a Dijkstra search around cushions and water.
-It is the oracle ``pi*`` of the interactive setting (the lecture's Eq. 7);
-:func:`golf_demonstrations` records its play as
-:class:`~ilcourse.mdp.Trajectory` objects in both of the lecture's forms
-(state-action, Eq. 6, and state-only, Eq. 5).
+:class:`ShotPlanner` is the search every golf planner shares: simulate
+candidate shots (with pymunk, :func:`~ilcourse.sim.golf.simulate_shots`, or
+its NumPy model, :func:`~ilcourse.sim.golf.model_shots`), score them, keep the
+best; :meth:`ShotPlanner.plan_many` plans many ball positions in one batch.
+:class:`GolfExpert` scores a shot with a cost-to-go estimate from a Dijkstra
+search around cushions and water.  It is the oracle ``pi*`` of the
+interactive setting (the lecture's Eq. 7); :func:`golf_demonstrations` records
+its play as :class:`~ilcourse.mdp.Trajectory` objects in both of the lecture's
+forms (state-action, Eq. 6, and state-only, Eq. 5).
 """
 
 from __future__ import annotations
