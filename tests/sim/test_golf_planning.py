@@ -232,3 +232,24 @@ def test_value_map_planner_aims_by_the_values():
         ValueMapPlanner(g, np.zeros(3))
     with pytest.raises(TypeError, match="GolfGrid"):
         ValueMapPlanner(mdp, V)
+
+
+def test_remembered_predictions_change_no_plan():
+    from ilcourse.sim.golf import planner as planner_module
+
+    noise = ShotNoise()
+    ex = GolfExpert("course B", noise=noise, model="numpy", samples=6, finalists=4)
+    pos = np.array([COURSES["course B"].tee, (3.0, 7.5)])
+    planner_module._PREDICTIONS.clear()
+    cold = ex.plan_many(pos)
+    assert planner_module._PREDICTIONS  # remembered
+    warm = ex.plan_many(pos[::-1])[::-1]
+    np.testing.assert_array_equal(cold, warm)
+    # A planner with another score reuses the predictions and plans as it would alone.
+    g = GolfGrid("course B", 10)
+    values = -np.hypot(*(g.cell_centres() - COURSES["course B"].hole).T)
+    values = np.concatenate([values, [1.0], np.full(g.n_states - g.n_cells - 1, -9.0)])
+    vm = ValueMapPlanner(g, values, noise=noise, samples=6, finalists=4)
+    shared = vm.plan_many(pos)
+    planner_module._PREDICTIONS.clear()
+    np.testing.assert_array_equal(shared, vm.plan_many(pos))

@@ -98,6 +98,12 @@ environment's own physics) or :func:`~ilcourse.sim.golf.model.model_shots` (the 
 rules in NumPy; several times faster, and a batch of positions is planned at once)."""
 
 
+# Remembered NumPy-model predictions, per course: {(start, angles, powers) bytes: arrays};
+# cleared when it would exceed _MEMO_ROWS rows (at most about 40 MB at the default search).
+_PREDICTIONS: dict = {}
+_MEMO_ROWS = 1000
+
+
 class ShotPlanner:
     """The search every golf planner shares: simulate candidate shots, keep the cheapest.
 
@@ -154,16 +160,48 @@ class ShotPlanner:
         raise NotImplementedError  # pragma: no cover - every planner defines it
 
     def _simulate(self, starts, angles, powers) -> ShotResult:
-        if self.model == "numpy":
-            return model_shots(self.course, starts, angles, powers)
-        return simulate_shots(self.course, starts, angles, powers)
+        """Candidates ``(M, n)`` from starts ``(M, 2)``, flattened row-major into one result.
+
+        With the NumPy model a ball's prediction does not depend on the batch, so the
+        predictions are remembered by row (start and candidates), shared by every
+        planner of the course: planners that reach the same position with the same
+        candidates (every planner's tee shot; learners that play alike) reuse them.
+        """
+        M, n = angles.shape
+        if self.model != "numpy":
+            return simulate_shots(
+                self.course, np.repeat(starts, n, axis=0), angles.ravel(), powers.ravel()
+            )
+        memo = _PREDICTIONS.setdefault(self.course, {})
+        keys = [(starts[m].tobytes(), angles[m].tobytes(), powers[m].tobytes()) for m in range(M)]
+        todo = [m for m in range(M) if keys[m] not in memo]
+        if todo:
+            res = model_shots(
+                self.course,
+                np.repeat(starts[todo], n, axis=0),
+                angles[todo].ravel(),
+                powers[todo].ravel(),
+            )
+            if len(memo) + len(todo) > _MEMO_ROWS:
+                memo.clear()
+            for k, m in enumerate(todo):
+                rows = slice(k * n, (k + 1) * n)
+                memo[keys[m]] = (
+                    res.final[rows],
+                    res.outcome[rows],
+                    res.steps[rows],
+                    res.splash[rows],
+                )
+        parts = [memo[key] for key in keys]
+        final, outcome, steps, splash = (np.concatenate([p[i] for p in parts]) for i in range(4))
+        return ShotResult(final, outcome, steps, None, splash)
 
     def _evaluate(self, starts, angles, powers):
         """Candidates ``(M, n)`` from starts ``(M, 2)``: wrapped, clipped, and their scores."""
         angles = (np.asarray(angles) + math.pi) % (2 * math.pi) - math.pi
         powers = np.clip(powers, MIN_POWER, MAX_POWER)
         M, n = angles.shape
-        res = self._simulate(np.repeat(starts, n, axis=0), angles.ravel(), powers.ravel())
+        res = self._simulate(starts, angles, powers)
         return angles, powers, self.score(res).reshape(M, n)
 
     def _search(self, starts: np.ndarray) -> np.ndarray:
@@ -198,7 +236,7 @@ class ShotPlanner:
         noisy = [self.noise.apply(ca[m], cp[m], np.random.default_rng(self.seed)) for m in range(M)]
         na = (np.array([a for a, _ in noisy]) + math.pi) % (2 * math.pi) - math.pi
         npow = np.clip(np.array([p for _, p in noisy]), MIN_POWER, MAX_POWER)
-        res = self._simulate(np.repeat(starts, F * K, axis=0), na.ravel(), npow.ravel())
+        res = self._simulate(starts, na, npow)
         mean = self.score(res).reshape(M, F, K).mean(axis=2)
         best = top[np.arange(M), np.argmin(mean, axis=1)]
         return np.column_stack([angles[np.arange(M), best], powers[np.arange(M), best]])
