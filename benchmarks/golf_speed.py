@@ -1,16 +1,18 @@
 """Golf: shots simulated per second, golf_mdp build time, and the expert's strokes per course.
 
-Prints: shots/s of simulate_shots (pymunk) and of model_shots (the planners' NumPy model)
-for a batch of 2,000 random shots, and for single shots through the Golf env; the time
-for 30 demonstrations on course A with the teacher predicting its candidate shots with
-pymunk (measured on 3 holes and scaled, one hole at a time) and with the NumPy model (all
-30 holes, played together; the target is under 10 s); for golf_mdp with 16 shots and 4
-samples per (cell, shot), on a 20 x 20 grid simulated by pymunk and on the reward-transfer
-chapter's 30 x 30 grid simulated by the NumPy model: the time to build it (simulate,
-count, write the cache, in a fresh temporary cache directory), the size of the cache
-file, and the time to load it back; the teacher's mean strokes on every named course
-without noise (deterministic: one round) and with the default ShotNoise (rounds seeded
-0..N-1), for the pymunk teacher and, on the same seeds, the numpy-model teacher.
+Prints:
+- shots/s of simulate_shots (pymunk) and of model_shots (the planners' NumPy model) for
+  a batch of 2,000 random shots, and for single shots through the Golf env;
+- the time for 30 demonstrations on course A: the teacher predicting its candidate shots
+  with pymunk (3 holes played one at a time with play_hole, scaled to 30), and with the
+  NumPy model (all 30 holes played together by golf_demonstrations; target under 10 s);
+- golf_mdp with 16 shots and 4 samples per (cell, shot), on a 20 x 20 grid simulated by
+  pymunk and on the reward-transfer chapter's 30 x 30 grid simulated by the NumPy model:
+  the time to build it (simulate, count, write the cache, in a fresh temporary cache
+  directory), the size of the cache file, and the time to load it back;
+- the teacher's mean strokes on every named course without noise (deterministic: one
+  round) and with the default ShotNoise (rounds seeded 0..N-1), for the pymunk teacher
+  and, on the same seeds, the numpy-model teacher.
 
 Run: .venv/bin/python benchmarks/golf_speed.py [rounds_with_noise]
 """
@@ -76,7 +78,9 @@ def main(rounds: int = 10):
 
     noise = ShotNoise()
     t0 = time.perf_counter()
-    golf_demonstrations("course A", 3, noise=noise, seed=0)
+    slow_expert = GolfExpert("course A", noise=noise)
+    for seed in range(3):  # one hole at a time, as before plan_many: every hole plans its tee
+        play_hole(Golf("course A", noise=noise), slow_expert, seed=seed)
     slow = (time.perf_counter() - t0) / 3
     t0 = time.perf_counter()
     fast_expert = GolfExpert("course A", noise=noise, model="numpy")
