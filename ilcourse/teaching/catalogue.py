@@ -52,10 +52,12 @@ def _title(cells) -> str:
 
 def _exercise_titles(cells) -> dict[str, str]:
     titles = {}
-    for cell in cells:
-        src = cell_source(cell) if cell.get("cell_type") == "markdown" else ""
+    markdown = [cell_source(c) for c in cells if c.get("cell_type") == "markdown"]
+    for k, src in enumerate(markdown):
         if EXERCISE_START.search(src) and (m := _LABEL.search(src)):
             text = src[m.end() :].split("````", 1)[-1].strip()
+            if not text and k + 1 < len(markdown):  # the exercise's text in the next cell
+                text = markdown[k + 1].strip()
             bold = _BOLD.match(text)
             if bold:
                 titles[m["label"]] = bold["title"].strip().rstrip(".")

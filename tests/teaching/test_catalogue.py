@@ -59,3 +59,22 @@ def test_a_chapter_with_a_new_exercise_appears_without_other_changes(tmp_path):
     [entry] = catalogue(tmp_path)
     assert (entry.chapter, entry.label, entry.title) == ("Demo chapter", "ex-demo-1", "Square it")
     assert [name for name, _ in entry.checks] == ["mdps.policy_evaluation"]
+
+
+def test_an_exercise_whose_text_is_in_the_next_cell_gets_its_title(tmp_path):
+    (tmp_path / "book").mkdir()
+    (tmp_path / "_toc.yml").write_text("format: jb-book\nroot: book/demo\n")
+    cells = [
+        {"cell_type": "markdown", "metadata": {}, "source": "# Demo chapter"},
+        {
+            "cell_type": "markdown",
+            "metadata": {},
+            "source": "## Exercises\n\n````{exercise-start}\n:label: ex-demo-1\n````",
+        },
+        {"cell_type": "markdown", "metadata": {}, "source": "**Cube it.** Write g."},
+        {"cell_type": "markdown", "metadata": {}, "source": "````{exercise-end}\n````"},
+    ]
+    nb = {"cells": cells, "metadata": {}, "nbformat": 4, "nbformat_minor": 5}
+    (tmp_path / "book" / "demo.ipynb").write_text(json.dumps(nb))
+    [entry] = catalogue(tmp_path)
+    assert (entry.label, entry.title) == ("ex-demo-1", "Cube it")
