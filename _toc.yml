@@ -32,6 +32,7 @@ parts:
       - file: book/maxent_irl
       - file: book/relent_irl
       - file: book/bayesian_irl
+      - file: book/irl_comparison
       - file: book/reward_transfer
   - caption: Beyond the lecture
     numbered: true

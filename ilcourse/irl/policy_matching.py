@@ -31,7 +31,7 @@ from collections.abc import Sequence
 import numpy as np
 from scipy.special import logsumexp
 
-from ..mdp import TabularMDP, Trajectory, policy_transition_matrix, value_iteration
+from ..mdp import TabularMDP, Trajectory, solve_discounted, value_iteration
 from ..mdp import validation as check
 from .result import IRLResult
 
@@ -107,10 +107,9 @@ def q_star_gradient(
     theta = check.float_array(theta, "theta", shape=(mdp.n_features,))
     F = mdp.features
     sol = value_iteration(mdp, F @ theta)
-    P = policy_transition_matrix(mdp, sol.policy)
-    try:
-        dV = np.linalg.solve(np.eye(mdp.n_states) - mdp.discount * P, F)
-    except np.linalg.LinAlgError as exc:
+    try:  # a sparse LU: cost grows with the transitions, and no dense BLAS call
+        dV = solve_discounted(mdp, sol.policy, F)
+    except ValueError as exc:
         raise ValueError(
             "the fixed-point equation of dQ is singular: with discount 1 the "
             "greedy policy must reach a terminal state"
