@@ -520,7 +520,8 @@ def evaluate(problem: Problem, fitted: Fit) -> dict[str, float]:
     :func:`~ilcourse.irl.metrics.policy_value_difference`; ``value_ratio`` is its value
     over the optimal value on the training world; ``agreement`` the share of states where
     its action is optimal; ``correlation`` Pearson's between learned and true reward
-    (``nan`` without a reward); ``seconds`` the fit's wall time.
+    (``nan`` without a reward, and 0 for a constant learned reward, which carries no
+    information: Pearson's is undefined there); ``seconds`` the fit's wall time.
     """
     world = problem.world
     R = world.reward
