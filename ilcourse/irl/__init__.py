@@ -142,6 +142,9 @@ The exceptions, and why they still follow the vocabulary:
   ``mu_expert``; its ``info["state_frequencies"]`` ``(S,)`` and
   ``info["expert_policy"]`` ``(S, A)`` are the counted expert it matches.
 
+Every method (and behaviour cloning as the non-IRL baseline) runs on one benchmark
+suite, :mod:`ilcourse.irl.comparison` (imported on its own, not re-exported here).
+
 Results are judged with :mod:`ilcourse.irl.metrics` only: expected value
 difference, value ratio, policy agreement, reward correlation (Pearson, or
 Spearman with ``rank=True``).  The value measures judge the greedy policy the
