@@ -41,6 +41,7 @@ from ..mdp import (
     Trajectory,
     as_policy,
     policy_transition_matrix,
+    solve_discounted,
     value_iteration,
 )
 from ..mdp import validation as check
@@ -88,10 +89,10 @@ def lp_constraint_matrix(mdp: TabularMDP, policy) -> np.ndarray:
     actions = _deterministic_actions(mdp, policy)
     if mdp.discount >= 1.0:
         raise ValueError(f"LP IRL needs discount < 1, got {mdp.discount}")
-    P_pi = policy_transition_matrix(mdp, actions)  # (S, S)
-    values_of_features = np.linalg.solve(
-        np.eye(mdp.n_states) - mdp.discount * P_pi, mdp.features
-    )  # (S, K)
+    # Sparse LU and sparse products: the same bits whatever the BLAS threading, so the
+    # (often degenerate) LP is handed identical numbers and returns the same vertex.
+    P_pi = policy_transition_matrix(mdp, actions, sparse=True)  # (S, S)
+    values_of_features = solve_discounted(mdp, actions, mdp.features)  # (S, K)
     return (P_pi @ values_of_features)[:, None, :] - mdp.expected_next(values_of_features)
 
 

@@ -1,3 +1,7 @@
+import os
+import subprocess
+import sys
+
 import cvxpy as cp
 import numpy as np
 import pytest
@@ -147,3 +151,29 @@ def test_sampled_bad_input():
         lp_irl_sampled(w, [], rng=np.random.default_rng(0), n_iter=0)
     with pytest.raises(ValueError, match="bound"):
         lp_irl_sampled(w, [], rng=np.random.default_rng(0), bound=float("nan"))
+
+
+LP_BITS = """
+import hashlib
+import numpy as np
+from ilcourse.irl import lp_irl
+from ilcourse.irl.comparison import make_problem
+p = make_problem(seed=2)
+w = lp_irl(p.world, p.expert.argmax(axis=1), l1_penalty=0.0).weights
+print(hashlib.sha256(np.ascontiguousarray(w).tobytes()).hexdigest())
+"""
+
+
+def test_lp_irl_gives_the_same_bits_whatever_the_blas_threading():
+    """The comparison suite's degenerate LP (seed 2): a dense solve for its coefficients
+    differed in the last bits between one and two BLAS threads, and HiGHS then returned
+    another vertex (weights 0.02 apart).  The sparse solve makes the coefficients, and so
+    the answer, independent of the threading."""
+    digests = set()
+    for threads in ("1", "2"):
+        env = dict(os.environ, OPENBLAS_NUM_THREADS=threads, OMP_NUM_THREADS=threads)
+        run = subprocess.run(
+            [sys.executable, "-c", LP_BITS], env=env, capture_output=True, text=True, check=True
+        )
+        digests.add(run.stdout.strip())
+    assert len(digests) == 1, digests
