@@ -22,4 +22,4 @@ Data flows one way: ``mdp`` and ``sim`` describe environments; ``rl``, ``il``
 and ``irl`` learn from them; the chapters only consume results.
 """
 
-__version__ = "0.2.0"
+__version__ = "0.3.0"
