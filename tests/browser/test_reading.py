@@ -4,9 +4,9 @@ Every chapter page is opened once, offline, in a 1400 x 900 desktop window (the 
 issue's measurements).  The measured figures are printed (``pytest -s``) and compared with
 the thresholds below.
 
-The thresholds are what the notebooks meet today.  The course's targets are the ``TARGET_*``
-values; once the notebooks are rewritten to meet them, the lead raises the thresholds to the
-targets (the test fails, rather than being skipped, whenever the book gets worse).
+The thresholds are the course's reading targets: at most 5 % of the code cells a reader
+sees overflow the column, at least 80 % of the output figures carry a caption, and no output
+shows a ``np.float64(`` repr.
 """
 
 import pytest
@@ -17,16 +17,14 @@ from ilcourse.teaching.notebook import toc_files
 
 pytestmark = pytest.mark.browser
 
-#: Largest share of the code cells a reader sees (not folded) whose lines overflow the column.
-MAX_OVERFLOWING_CODE = 0.72
-TARGET_MAX_OVERFLOWING_CODE = 0.05
+#: Largest share of the code cells (folded ones too: a reader unfolds them) whose lines overflow
+#: the column.
+MAX_OVERFLOWING_CODE = 0.05
 #: Smallest share of the output figures (``img`` in cell outputs, outside widget views) that
 #: have a caption.
-MIN_CAPTIONED_FIGURES = 0.0
-TARGET_MIN_CAPTIONED_FIGURES = 0.80
+MIN_CAPTIONED_FIGURES = 0.80
 #: Most cell outputs that may show a ``np.float64(`` repr.
-MAX_FLOAT64_OUTPUTS = 4
-TARGET_MAX_FLOAT64_OUTPUTS = 0
+MAX_FLOAT64_OUTPUTS = 0
 
 #: The chapters that are notebooks (the pages with code cells).
 NOTEBOOK_PAGES = [
