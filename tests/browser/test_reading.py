@@ -95,3 +95,20 @@ def test_no_network_request_and_no_javascript_error(measured):
     external = {rel: m["external"] for rel, m in measured.items() if m["external"]}
     assert errors == {}, f"JavaScript errors: {errors}"
     assert external == {}, f"pages that tried to reach the network: {external}"
+
+
+CODE_FITS = """() => [...document.querySelectorAll("div.cell div.cell_input pre")]
+  .filter(pre => pre.scrollWidth > pre.clientWidth + 1).length"""
+
+
+def test_code_fits_a_1280_px_laptop_screen(browser):
+    """At 1280 px the page's table of contents and the article's side padding are narrowed
+    (``book/_ext/static/layout.css``), so an 88-column line still fits there too."""
+    wide, cells = 0, 0
+    for rel in NOTEBOOK_PAGES:
+        page, _, _ = open_page(browser, rel, viewport=(1280, 900))
+        wide += page.evaluate(CODE_FITS)
+        cells += page.locator("div.cell div.cell_input pre").count()
+        page.close()
+    print(f"\ncode cells overflowing the column at 1280 px: {wide} of {cells}")
+    assert cells > 0 and wide / cells <= MAX_OVERFLOWING_CODE, f"{wide} of {cells} overflow"
