@@ -32,7 +32,7 @@ from functools import lru_cache
 import numpy as np
 import scipy.ndimage
 
-from .courses import BALL_RADIUS, HOLE_RADIUS, RASTER, WALL_RADIUS, Course, get_course
+from .courses import BALL_RADIUS, HOLE_RADIUS, RASTER, WALL_RADIUS, Course
 from .physics import (
     CAPTURE_SPEED,
     DT,
@@ -44,7 +44,7 @@ from .physics import (
     WATER,
     ShotNoise,
     ShotResult,
-    check_shots,
+    prepare_shots,
 )
 
 __all__ = ["model_shots"]
@@ -152,21 +152,8 @@ def model_shots(
         ValueError: as :func:`~ilcourse.sim.golf.simulate_shots` (bad shots, a
             start that is not playable).
     """
-    from ...mdp import validation as check
-
-    course = get_course(course)
-    a, p = check_shots(angles, powers)
+    course, starts, a, p = prepare_shots(course, starts, angles, powers, noise, rng)
     N = a.shape[0]
-    starts = check.float_array(starts, "starts", shape=(N, 2))
-    ok = course.playable(starts)
-    if not np.all(ok):
-        raise ValueError(
-            f"start {starts[~ok][0]} is not playable on {course.name!r} (outside "
-            f"the green, in water, or inside a cushion)"
-        )
-    if noise is not None:
-        check.generator(rng, "rng")
-        a, p = noise.apply(a, p, rng)
     seg = np.array([[*s0, *s1] for s0, s1 in course.cushions()], dtype=np.float64)
     table, shape = _table(course)
     top = np.array([shape[1] - 1, shape[0] - 1])

@@ -52,6 +52,7 @@ __all__ = [
     "ShotNoise",
     "ShotResult",
     "check_shots",
+    "prepare_shots",
     "simulate_shots",
 ]
 
@@ -168,10 +169,25 @@ def simulate_shots(
         ValueError: on non-finite or out-of-range shots, mismatched shapes, or a
             start that is not playable (outside, in water or inside a cushion).
     """
-    course = get_course(course)
-    a, p = check_shots(angles, powers)
     if record_every is not None:
         record_every = check.positive_int(record_every, "record_every")
+    course, starts, a, p = prepare_shots(course, starts, angles, powers, noise, rng)
+    return _play(course, starts, a, p, record_every, tiles)
+
+
+def prepare_shots(course, starts, angles, powers, noise, rng):
+    """Check a batch of shots and apply the execution noise: what every predictor does first.
+
+    Returns:
+        ``(course, starts, angles, powers)``: the :class:`Course`, the ``(N, 2)`` starts
+        and the ``(N,)`` angles and powers actually played (noisy when ``noise`` is given).
+
+    Raises:
+        ValueError: bad shots (:func:`check_shots`), starts of the wrong shape, or a start
+            that is not playable; ``rng`` missing when ``noise`` is given.
+    """
+    course = get_course(course)
+    a, p = check_shots(angles, powers)
     N = a.shape[0]
     starts = check.float_array(starts, "starts", shape=(N, 2))
     ok = course.playable(starts)
@@ -183,7 +199,7 @@ def simulate_shots(
     if noise is not None:
         check.generator(rng, "rng")  # noisy shots draw their errors from it
         a, p = noise.apply(a, p, rng)
-    return _play(course, starts, a, p, record_every, tiles)
+    return course, starts, a, p
 
 
 def _play(course, starts, a, p, record_every=None, tiles=None) -> ShotResult:
