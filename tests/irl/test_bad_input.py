@@ -3,6 +3,7 @@ must raise ``ValueError``/``TypeError`` whose message names that argument."""
 
 import numpy as np
 import pytest
+from bad_input import INF, NAN, nan_at, row
 
 from ilcourse.irl import (
     IRLResult,
@@ -38,7 +39,6 @@ from ilcourse.mdp import (
     value_iteration,
 )
 
-NAN, INF = float("nan"), float("inf")
 WORLD = GridWorld(size=3)
 MDP = WORLD.mdp
 S, A, K = MDP.n_states, MDP.n_actions, MDP.n_features
@@ -69,19 +69,9 @@ GOOD = IRLResult(
 )
 
 
-def nan_at(arr, idx=0):
-    out = np.array(arr, dtype=float)
-    out.flat[idx] = NAN
-    return out
-
-
-def _row(call, name, id):
-    return pytest.param(call, name, id=id)
-
-
 ROWS = [
     # the result type
-    _row(
+    row(
         lambda: IRLResult(
             method="x",
             weights=nan_at(np.ones(K)),
@@ -92,7 +82,7 @@ ROWS = [
         "weights",
         "result-weights-nan",
     ),
-    _row(
+    row(
         lambda: IRLResult(
             method="x",
             weights=np.ones(K),
@@ -103,7 +93,7 @@ ROWS = [
         "reward",
         "result-reward-nan",
     ),
-    _row(
+    row(
         lambda: IRLResult(
             method="x",
             weights=np.ones(K),
@@ -114,7 +104,7 @@ ROWS = [
         "policy",
         "result-policy-nan",
     ),
-    _row(
+    row(
         lambda: IRLResult(
             method="x",
             weights=np.ones(K),
@@ -126,7 +116,7 @@ ROWS = [
         "objective",
         "result-history-nan",
     ),
-    _row(
+    row(
         lambda: IRLResult(
             method="x",
             weights=np.ones(K),
@@ -137,7 +127,7 @@ ROWS = [
         "n_iter",
         "result-n-iter-float",
     ),
-    _row(
+    row(
         lambda: IRLResult(
             method="x",
             weights=np.ones(K),
@@ -148,122 +138,120 @@ ROWS = [
         "mu_expert",
         "result-mu-nan",
     ),
-    _row(lambda: GOOD.check_against(WORLD), "mdp", "result-check-world"),
+    row(lambda: GOOD.check_against(WORLD), "mdp", "result-check-world"),
     # LP IRL
-    _row(lambda: lp_irl(WORLD, EXPERT), "mdp", "lp-world"),
-    _row(lambda: lp_irl(MDP, EXPERT.astype(float) + 0.5), "expert_policy", "lp-float-actions"),
-    _row(lambda: lp_irl(MDP, np.full(S, A)), "expert_policy", "lp-action-range"),
-    _row(lambda: lp_irl(MDP, EXPERT[:3]), "expert_policy", "lp-policy-shape"),
-    _row(lambda: lp_irl(MDP, EXPERT, l1_penalty=NAN), "l1_penalty", "lp-l1-nan"),
-    _row(lambda: lp_irl(MDP, EXPERT, l1_penalty=-1.0), "l1_penalty", "lp-l1-neg"),
-    _row(lambda: lp_irl(MDP, EXPERT, r_max=0.0), "r_max", "lp-rmax-zero"),
-    _row(lambda: lp_irl(MDP, EXPERT, r_max=INF), "r_max", "lp-rmax-inf"),
-    _row(lambda: lp_irl(MDP, EXPERT, solver="NOPE"), "solver", "lp-solver-unknown"),
-    _row(lambda: lp_irl(MDP, EXPERT, solver=3), "solver", "lp-solver-int"),
-    _row(lambda: l1_collapse_threshold(ONE_ACTION, np.zeros(2, int)), "mdp", "l1-one-action"),
-    _row(lambda: l1_collapse_threshold(MDP, EXPERT, solver="NOPE"), "solver", "l1-solver-unknown"),
-    _row(
+    row(lambda: lp_irl(WORLD, EXPERT), "mdp", "lp-world"),
+    row(lambda: lp_irl(MDP, EXPERT.astype(float) + 0.5), "expert_policy", "lp-float-actions"),
+    row(lambda: lp_irl(MDP, np.full(S, A)), "expert_policy", "lp-action-range"),
+    row(lambda: lp_irl(MDP, EXPERT[:3]), "expert_policy", "lp-policy-shape"),
+    row(lambda: lp_irl(MDP, EXPERT, l1_penalty=NAN), "l1_penalty", "lp-l1-nan"),
+    row(lambda: lp_irl(MDP, EXPERT, l1_penalty=-1.0), "l1_penalty", "lp-l1-neg"),
+    row(lambda: lp_irl(MDP, EXPERT, r_max=0.0), "r_max", "lp-rmax-zero"),
+    row(lambda: lp_irl(MDP, EXPERT, r_max=INF), "r_max", "lp-rmax-inf"),
+    row(lambda: lp_irl(MDP, EXPERT, solver="NOPE"), "solver", "lp-solver-unknown"),
+    row(lambda: lp_irl(MDP, EXPERT, solver=3), "solver", "lp-solver-int"),
+    row(lambda: l1_collapse_threshold(ONE_ACTION, np.zeros(2, int)), "mdp", "l1-one-action"),
+    row(lambda: l1_collapse_threshold(MDP, EXPERT, solver="NOPE"), "solver", "l1-solver-unknown"),
+    row(
         lambda: lp_irl_sampled(CONT, CONT_DEMOS, rng=RNG, n_iter=1.5), "n_iter", "lps-n-iter-float"
     ),
-    _row(
+    row(
         lambda: lp_irl_sampled(CONT, CONT_DEMOS, rng=RNG, n_rollouts=0),
         "n_rollouts",
         "lps-rollouts-zero",
     ),
-    _row(
+    row(
         lambda: lp_irl_sampled(CONT, CONT_DEMOS, rng=RNG, horizon=True),
         "horizon",
         "lps-horizon-bool",
     ),
-    _row(lambda: lp_irl_sampled(CONT, CONT_DEMOS, rng=RNG, bound=-1.0), "bound", "lps-bound-neg"),
-    _row(
+    row(lambda: lp_irl_sampled(CONT, CONT_DEMOS, rng=RNG, bound=-1.0), "bound", "lps-bound-neg"),
+    row(
         lambda: lp_irl_sampled(CONT, CONT_DEMOS, rng=RNG, solver="NOPE"),
         "solver",
         "lps-solver-unknown",
     ),
-    _row(
+    row(
         lambda: lp_irl_sampled(CONT.planning_mdp, CONT_DEMOS, rng=RNG), "world", "lps-mdp-not-world"
     ),
-    _row(lambda: lp_irl_sampled(CONT, DEMOS, rng=RNG), "demonstrations", "lps-tabular-demos"),
+    row(lambda: lp_irl_sampled(CONT, DEMOS, rng=RNG), "demonstrations", "lps-tabular-demos"),
     # apprenticeship learning
-    _row(lambda: max_margin(WORLD, DEMOS), "mdp", "mm-world"),
-    _row(lambda: max_margin(MDP, DEMOS[0]), "demonstrations", "mm-lone-trajectory"),
-    _row(lambda: max_margin(MDP, []), "demonstrations", "mm-empty"),
-    _row(lambda: max_margin(MDP, DEMOS, n_iter=0), "n_iter", "mm-n-iter-zero"),
-    _row(lambda: max_margin(MDP, DEMOS, n_iter=True), "n_iter", "mm-n-iter-bool"),
-    _row(lambda: max_margin(MDP, DEMOS, tol=NAN), "tol", "mm-tol-nan"),
-    _row(lambda: max_margin(MDP, DEMOS, horizon=2.5), "horizon", "mm-horizon-float"),
-    _row(lambda: max_margin(MDP, DEMOS, mu_expert=np.ones(K + 1)), "mu_expert", "mm-mu-shape"),
-    _row(lambda: max_margin(MDP, DEMOS, mu_expert=nan_at(np.ones(K))), "mu_expert", "mm-mu-nan"),
-    _row(lambda: max_margin(MDP, DEMOS, init=np.full(S, 1.5)), "init", "mm-init-float"),
-    _row(lambda: max_margin(MDP, DEMOS, plan_tol=-1.0), "plan_tol", "mm-plan-tol-neg"),
-    _row(lambda: max_margin(MDP, DEMOS, solver="NOPE"), "solver", "mm-solver-unknown"),
-    _row(lambda: projection(MDP, DEMOS, n_iter=2.0), "n_iter", "proj-n-iter-float"),
-    _row(lambda: projection(MDP, DEMOS, tol=-1.0), "tol", "proj-tol-neg"),
-    _row(lambda: soft_margin_weights(np.ones(K), np.ones((2, K)), lam=NAN), "lam", "smw-lam-nan"),
-    _row(
+    row(lambda: max_margin(WORLD, DEMOS), "mdp", "mm-world"),
+    row(lambda: max_margin(MDP, DEMOS[0]), "demonstrations", "mm-lone-trajectory"),
+    row(lambda: max_margin(MDP, []), "demonstrations", "mm-empty"),
+    row(lambda: max_margin(MDP, DEMOS, n_iter=0), "n_iter", "mm-n-iter-zero"),
+    row(lambda: max_margin(MDP, DEMOS, n_iter=True), "n_iter", "mm-n-iter-bool"),
+    row(lambda: max_margin(MDP, DEMOS, tol=NAN), "tol", "mm-tol-nan"),
+    row(lambda: max_margin(MDP, DEMOS, horizon=2.5), "horizon", "mm-horizon-float"),
+    row(lambda: max_margin(MDP, DEMOS, mu_expert=np.ones(K + 1)), "mu_expert", "mm-mu-shape"),
+    row(lambda: max_margin(MDP, DEMOS, mu_expert=nan_at(np.ones(K))), "mu_expert", "mm-mu-nan"),
+    row(lambda: max_margin(MDP, DEMOS, init=np.full(S, 1.5)), "init", "mm-init-float"),
+    row(lambda: max_margin(MDP, DEMOS, plan_tol=-1.0), "plan_tol", "mm-plan-tol-neg"),
+    row(lambda: max_margin(MDP, DEMOS, solver="NOPE"), "solver", "mm-solver-unknown"),
+    row(lambda: projection(MDP, DEMOS, n_iter=2.0), "n_iter", "proj-n-iter-float"),
+    row(lambda: projection(MDP, DEMOS, tol=-1.0), "tol", "proj-tol-neg"),
+    row(lambda: soft_margin_weights(np.ones(K), np.ones((2, K)), lam=NAN), "lam", "smw-lam-nan"),
+    row(
         lambda: soft_margin_weights(np.ones(K), np.ones((2, K + 1)), lam=1.0),
         "mus",
         "smw-mus-shape",
     ),
-    _row(
+    row(
         lambda: soft_margin_weights(nan_at(np.ones(K)), np.ones((2, K)), lam=1.0),
         "mu_expert",
         "smw-mu-nan",
     ),
     # MWAL, MMP
-    _row(lambda: mwal(MDP, DEMOS, n_iter=0), "n_iter", "mwal-n-iter-zero"),
-    _row(lambda: mwal(MDP, DEMOS, n_iter=1.5), "n_iter", "mwal-n-iter-float"),
-    _row(lambda: mwal(WORLD, DEMOS), "mdp", "mwal-world"),
-    _row(lambda: mwal(MDP, DEMOS, mu_expert=np.full(K, INF)), "mu_expert", "mwal-mu-inf"),
-    _row(lambda: mmp([MAP.mdp], PATH, n_iter=0), "n_iter", "mmp-n-iter-zero"),
-    _row(lambda: mmp([MAP.mdp], PATH, learning_rate=NAN), "learning_rate", "mmp-lr-nan"),
-    _row(lambda: mmp([MAP.mdp], PATH, learning_rate=0.0), "learning_rate", "mmp-lr-zero"),
-    _row(lambda: mmp([MAP.mdp], PATH, regulariser=-1.0), "regulariser", "mmp-reg-neg"),
-    _row(lambda: mmp([MAP.mdp], PATH, loss_scale=NAN), "loss_scale", "mmp-loss-nan"),
-    _row(lambda: mmp([MAP.mdp], PATH, min_cost=INF), "min_cost", "mmp-min-cost-inf"),
-    _row(lambda: mmp([MAP.mdp], PATH, init=np.ones(2)), "init", "mmp-init-shape"),
-    _row(lambda: mmp(MAP.mdp, PATH), "mdps", "mmp-lone-mdp"),
-    _row(lambda: mmp([MAP], PATH), "mdps", "mmp-map-not-mdp"),
+    row(lambda: mwal(MDP, DEMOS, n_iter=0), "n_iter", "mwal-n-iter-zero"),
+    row(lambda: mwal(MDP, DEMOS, n_iter=1.5), "n_iter", "mwal-n-iter-float"),
+    row(lambda: mwal(WORLD, DEMOS), "mdp", "mwal-world"),
+    row(lambda: mwal(MDP, DEMOS, mu_expert=np.full(K, INF)), "mu_expert", "mwal-mu-inf"),
+    row(lambda: mmp([MAP.mdp], PATH, n_iter=0), "n_iter", "mmp-n-iter-zero"),
+    row(lambda: mmp([MAP.mdp], PATH, learning_rate=NAN), "learning_rate", "mmp-lr-nan"),
+    row(lambda: mmp([MAP.mdp], PATH, learning_rate=0.0), "learning_rate", "mmp-lr-zero"),
+    row(lambda: mmp([MAP.mdp], PATH, regulariser=-1.0), "regulariser", "mmp-reg-neg"),
+    row(lambda: mmp([MAP.mdp], PATH, loss_scale=NAN), "loss_scale", "mmp-loss-nan"),
+    row(lambda: mmp([MAP.mdp], PATH, min_cost=INF), "min_cost", "mmp-min-cost-inf"),
+    row(lambda: mmp([MAP.mdp], PATH, init=np.ones(2)), "init", "mmp-init-shape"),
+    row(lambda: mmp(MAP.mdp, PATH), "mdps", "mmp-lone-mdp"),
+    row(lambda: mmp([MAP], PATH), "mdps", "mmp-map-not-mdp"),
     # HYBRID-IRL
-    _row(lambda: hybrid_irl(MDP, DEMOS, learning_rate=0.0), "learning_rate", "hy-lr-zero"),
-    _row(lambda: hybrid_irl(MDP, DEMOS, learning_rate=-1.0), "learning_rate", "hy-lr-neg"),
-    _row(lambda: hybrid_irl(MDP, DEMOS, learning_rate=NAN), "learning_rate", "hy-lr-nan"),
-    _row(lambda: hybrid_irl(MDP, DEMOS, damping=-1.0), "damping", "hy-damping-neg"),
-    _row(lambda: hybrid_irl(MDP, DEMOS, temperature=0.0), "temperature", "hy-temp-zero"),
-    _row(lambda: hybrid_irl(MDP, DEMOS, tol=NAN), "tol", "hy-tol-nan"),
-    _row(lambda: hybrid_irl(MDP, DEMOS, n_iter=True), "n_iter", "hy-n-iter-bool"),
-    _row(lambda: hybrid_irl(MDP, DEMOS, natural="yes"), "natural", "hy-natural-str"),
-    _row(lambda: hybrid_irl(MDP, DEMOS, init=nan_at(np.ones(K))), "init", "hy-init-nan"),
-    _row(
+    row(lambda: hybrid_irl(MDP, DEMOS, learning_rate=0.0), "learning_rate", "hy-lr-zero"),
+    row(lambda: hybrid_irl(MDP, DEMOS, learning_rate=-1.0), "learning_rate", "hy-lr-neg"),
+    row(lambda: hybrid_irl(MDP, DEMOS, learning_rate=NAN), "learning_rate", "hy-lr-nan"),
+    row(lambda: hybrid_irl(MDP, DEMOS, damping=-1.0), "damping", "hy-damping-neg"),
+    row(lambda: hybrid_irl(MDP, DEMOS, temperature=0.0), "temperature", "hy-temp-zero"),
+    row(lambda: hybrid_irl(MDP, DEMOS, tol=NAN), "tol", "hy-tol-nan"),
+    row(lambda: hybrid_irl(MDP, DEMOS, n_iter=True), "n_iter", "hy-n-iter-bool"),
+    row(lambda: hybrid_irl(MDP, DEMOS, natural="yes"), "natural", "hy-natural-str"),
+    row(lambda: hybrid_irl(MDP, DEMOS, init=nan_at(np.ones(K))), "init", "hy-init-nan"),
+    row(
         lambda: hybrid_irl(MDP, [d.state_only() for d in DEMOS]), "demonstrations", "hy-no-actions"
     ),
     # MaxEnt
-    _row(lambda: maxent_irl(MDP, DEMOS, horizon=0), "horizon", "me-horizon-zero"),
-    _row(lambda: maxent_irl(MDP, DEMOS, horizon=5.0), "horizon", "me-horizon-float"),
-    _row(
-        lambda: maxent_irl(MDP, DEMOS, horizon=5, learning_rate=INF), "learning_rate", "me-lr-inf"
-    ),
-    _row(lambda: maxent_irl(MDP, DEMOS, horizon=5, tol=NAN), "tol", "me-tol-nan"),
-    _row(lambda: maxent_irl(MDP, DEMOS, horizon=5, l2=-1.0), "l2", "me-l2-neg"),
-    _row(lambda: maxent_irl(MDP, DEMOS, horizon=5, n_iter=0), "n_iter", "me-n-iter-zero"),
-    _row(lambda: maxent_irl(MDP, DEMOS, horizon=5, init=np.ones(K + 1)), "init", "me-init-shape"),
-    _row(lambda: maxent_irl(WORLD, DEMOS, horizon=5), "mdp", "me-world"),
-    _row(lambda: causal_maxent_irl(MDP, DEMOS, learning_rate=NAN), "learning_rate", "cme-lr-nan"),
-    _row(lambda: causal_maxent_irl(MDP, DEMOS, n_iter=2.5), "n_iter", "cme-n-iter-float"),
-    _row(lambda: causal_maxent_irl(MDP, DEMOS, horizon=-3), "horizon", "cme-horizon-neg"),
-    _row(
+    row(lambda: maxent_irl(MDP, DEMOS, horizon=0), "horizon", "me-horizon-zero"),
+    row(lambda: maxent_irl(MDP, DEMOS, horizon=5.0), "horizon", "me-horizon-float"),
+    row(lambda: maxent_irl(MDP, DEMOS, horizon=5, learning_rate=INF), "learning_rate", "me-lr-inf"),
+    row(lambda: maxent_irl(MDP, DEMOS, horizon=5, tol=NAN), "tol", "me-tol-nan"),
+    row(lambda: maxent_irl(MDP, DEMOS, horizon=5, l2=-1.0), "l2", "me-l2-neg"),
+    row(lambda: maxent_irl(MDP, DEMOS, horizon=5, n_iter=0), "n_iter", "me-n-iter-zero"),
+    row(lambda: maxent_irl(MDP, DEMOS, horizon=5, init=np.ones(K + 1)), "init", "me-init-shape"),
+    row(lambda: maxent_irl(WORLD, DEMOS, horizon=5), "mdp", "me-world"),
+    row(lambda: causal_maxent_irl(MDP, DEMOS, learning_rate=NAN), "learning_rate", "cme-lr-nan"),
+    row(lambda: causal_maxent_irl(MDP, DEMOS, n_iter=2.5), "n_iter", "cme-n-iter-float"),
+    row(lambda: causal_maxent_irl(MDP, DEMOS, horizon=-3), "horizon", "cme-horizon-neg"),
+    row(
         lambda: causal_maxent_irl(MDP.replace(discount=1.0), DEMOS), "discount", "cme-discount-one"
     ),
     # relative entropy
-    _row(
+    row(
         lambda: relent_irl(
             MDP.features, DEMOS, discount=NAN, baseline=BASE, baseline_policy=UNIFORM
         ),
         "discount",
         "re-discount-nan",
     ),
-    _row(
+    row(
         lambda: relent_irl(
             MDP.features,
             DEMOS,
@@ -275,59 +263,59 @@ ROWS = [
         "learning_rate",
         "re-lr-inf",
     ),
-    _row(
+    row(
         lambda: relent_irl(
             MDP.features, DEMOS, discount=0.9, baseline=BASE, baseline_policy=UNIFORM, n_iter=0
         ),
         "n_iter",
         "re-n-iter-zero",
     ),
-    _row(
+    row(
         lambda: relent_irl(
             MDP.features, DEMOS, discount=0.9, baseline=BASE, baseline_policy=UNIFORM, delta=0.0
         ),
         "delta",
         "re-delta-zero",
     ),
-    _row(
+    row(
         lambda: relent_irl(
             MDP.features, DEMOS, discount=0.9, baseline=BASE, baseline_policy=UNIFORM, epsilon=-1.0
         ),
         "epsilon",
         "re-eps-neg",
     ),
-    _row(
+    row(
         lambda: relent_irl(
             MDP.features, DEMOS, discount=0.9, baseline=BASE, baseline_policy=UNIFORM[:, :2]
         ),
         "baseline_policy",
         "re-policy-shape",
     ),
-    _row(
+    row(
         lambda: relent_irl(
             MDP.features, DEMOS, discount=0.9, baseline=BASE, baseline_policy=nan_at(UNIFORM)
         ),
         "baseline_policy",
         "re-policy-nan",
     ),
-    _row(
+    row(
         lambda: relent_irl(
             nan_at(MDP.features), DEMOS, discount=0.9, baseline=BASE, baseline_policy=UNIFORM
         ),
         "features",
         "re-features-nan",
     ),
-    _row(
+    row(
         lambda: relent_irl(MDP, DEMOS, discount=0.9, baseline=BASE, baseline_policy=UNIFORM),
         "features",
         "re-mdp-not-features",
     ),
-    _row(
+    row(
         lambda: relent_irl(MDP.features, DEMOS, discount=0.9, baseline=[], baseline_policy=UNIFORM),
         "baseline",
         "re-baseline-empty",
     ),
-    _row(
+    row(
         lambda: relent_irl(
             MDP.features, DEMOS, discount=0.9, baseline=BASE, baseline_policy=UNIFORM, horizon=1.5
         ),
@@ -335,100 +323,98 @@ ROWS = [
         "re-horizon-float",
     ),
     # Bayesian IRL, AIRL
-    _row(lambda: bayesian_irl(MDP, DEMOS, n_iter=0, rng=RNG), "n_iter", "bi-n-iter-zero"),
-    _row(lambda: bayesian_irl(MDP, DEMOS, n_iter=2, rng=1), "rng", "bi-rng-int"),
-    _row(
+    row(lambda: bayesian_irl(MDP, DEMOS, n_iter=0, rng=RNG), "n_iter", "bi-n-iter-zero"),
+    row(lambda: bayesian_irl(MDP, DEMOS, n_iter=2, rng=1), "rng", "bi-rng-int"),
+    row(
         lambda: bayesian_irl(MDP, DEMOS, n_iter=2, rng=RNG, confidence=NAN),
         "confidence",
         "bi-conf-nan",
     ),
-    _row(lambda: bayesian_irl(MDP, DEMOS, n_iter=2, rng=RNG, r_max=-1.0), "r_max", "bi-rmax-neg"),
-    _row(
+    row(lambda: bayesian_irl(MDP, DEMOS, n_iter=2, rng=RNG, r_max=-1.0), "r_max", "bi-rmax-neg"),
+    row(
         lambda: bayesian_irl(MDP, DEMOS, n_iter=2, rng=RNG, grid_step=0.0),
         "grid_step",
         "bi-grid-zero",
     ),
-    _row(
+    row(
         lambda: bayesian_irl(MDP, DEMOS, n_iter=2, rng=RNG, burn_in=2), "burn_in", "bi-burn-in-all"
     ),
-    _row(
+    row(
         lambda: bayesian_irl(MDP, DEMOS, n_iter=2, rng=RNG, burn_in=-1), "burn_in", "bi-burn-in-neg"
     ),
-    _row(
+    row(
         lambda: bayesian_irl(MDP, DEMOS, n_iter=2, rng=RNG, prior="bogus"),
         "prior",
         "bi-prior-unknown",
     ),
-    _row(
+    row(
         lambda: bayesian_irl(MDP, DEMOS, n_iter=2, rng=RNG, prior_scale=INF),
         "prior_scale",
         "bi-prior-scale-inf",
     ),
-    _row(
+    row(
         lambda: bayesian_irl(MDP, DEMOS, n_iter=2, rng=RNG, init=np.full(K, NAN)),
         "init",
         "bi-init-nan",
     ),
-    _row(lambda: airl(MDP, DEMOS, n_iter=0), "n_iter", "airl-n-iter-zero"),
-    _row(lambda: airl(MDP, DEMOS, learning_rate=NAN), "learning_rate", "airl-lr-nan"),
-    _row(
+    row(lambda: airl(MDP, DEMOS, n_iter=0), "n_iter", "airl-n-iter-zero"),
+    row(lambda: airl(MDP, DEMOS, learning_rate=NAN), "learning_rate", "airl-lr-nan"),
+    row(
         lambda: airl(MDP, DEMOS, discriminator_steps=1.5), "discriminator_steps", "airl-steps-float"
     ),
-    _row(lambda: airl(MDP, DEMOS, l2=-1.0), "l2", "airl-l2-neg"),
-    _row(lambda: airl(MDP, DEMOS, tol=-1.0), "tol", "airl-tol-neg"),
-    _row(lambda: airl(WORLD, DEMOS), "mdp", "airl-world"),
+    row(lambda: airl(MDP, DEMOS, l2=-1.0), "l2", "airl-l2-neg"),
+    row(lambda: airl(MDP, DEMOS, tol=-1.0), "tol", "airl-tol-neg"),
+    row(lambda: airl(WORLD, DEMOS), "mdp", "airl-world"),
     # metrics
-    _row(
+    row(
         lambda: expected_value_difference(MDP, nan_at(np.ones(S)), MDP.reward),
         "learned",
         "evd-learned-nan",
     ),
-    _row(
+    row(
         lambda: expected_value_difference(MDP, np.ones(S), nan_at(MDP.reward)),
         "true_reward",
         "evd-true-nan",
     ),
-    _row(
+    row(
         lambda: expected_value_difference(MDP, np.ones(S + 1), MDP.reward),
         "learned",
         "evd-learned-shape",
     ),
-    _row(
+    row(
         lambda: expected_value_difference(MDP, np.ones(S), MDP.reward, policy="bogus"),
         "policy",
         "evd-policy-unknown",
     ),
-    _row(
+    row(
         lambda: expected_value_difference(MDP, np.ones(S), MDP.reward, horizon=0),
         "horizon",
         "evd-horizon-zero",
     ),
-    _row(lambda: expected_value_difference(WORLD, np.ones(S), MDP.reward), "mdp", "evd-world"),
-    _row(lambda: induced_policy(MDP, np.full(S, INF)), "learned", "ip-learned-inf"),
-    _row(lambda: induced_policy(MDP, np.ones(S), horizon=1.5), "horizon", "ip-horizon-float"),
-    _row(lambda: policy_agreement(MDP, np.ones(S), MDP.reward, atol=NAN), "atol", "pa-atol-nan"),
-    _row(
-        lambda: policy_agreement(MDP, nan_at(np.ones(S)), MDP.reward), "learned", "pa-learned-nan"
-    ),
-    _row(
+    row(lambda: expected_value_difference(WORLD, np.ones(S), MDP.reward), "mdp", "evd-world"),
+    row(lambda: induced_policy(MDP, np.full(S, INF)), "learned", "ip-learned-inf"),
+    row(lambda: induced_policy(MDP, np.ones(S), horizon=1.5), "horizon", "ip-horizon-float"),
+    row(lambda: policy_agreement(MDP, np.ones(S), MDP.reward, atol=NAN), "atol", "pa-atol-nan"),
+    row(lambda: policy_agreement(MDP, nan_at(np.ones(S)), MDP.reward), "learned", "pa-learned-nan"),
+    row(
         lambda: policy_value_difference(MDP, nan_at(UNIFORM), MDP.reward),
         "policy",
         "pvd-policy-nan",
     ),
-    _row(
+    row(
         lambda: policy_value_difference(MDP, UNIFORM, MDP.reward[:2]),
         "true_reward",
         "pvd-true-shape",
     ),
-    _row(lambda: reward_correlation(nan_at(np.arange(S)), MDP.reward), "learned", "rc-learned-nan"),
-    _row(lambda: reward_correlation(np.arange(S), np.arange(S + 1)), "true_reward", "rc-shape"),
-    _row(lambda: reward_correlation(np.arange(S), np.arange(S), rank="yes"), "rank", "rc-rank-str"),
-    _row(
+    row(lambda: reward_correlation(nan_at(np.arange(S)), MDP.reward), "learned", "rc-learned-nan"),
+    row(lambda: reward_correlation(np.arange(S), np.arange(S + 1)), "true_reward", "rc-shape"),
+    row(lambda: reward_correlation(np.arange(S), np.arange(S), rank="yes"), "rank", "rc-rank-str"),
+    row(
         lambda: value_ratio(MDP, np.ones(S), MDP.reward, reference=nan_at(UNIFORM)),
         "reference",
         "vr-reference-nan",
     ),
-    _row(lambda: value_ratio(MDP, np.ones(S), MDP.reward, policy=3), "policy", "vr-policy-int"),
+    row(lambda: value_ratio(MDP, np.ones(S), MDP.reward, policy=3), "policy", "vr-policy-int"),
 ]
 
 
